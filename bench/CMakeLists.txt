@@ -1,0 +1,11 @@
+# Benchmarks are added by bench/*.cpp (Google Benchmark).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  foreach(src ${BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE spindle benchmark::benchmark)
+    target_compile_definitions(${name} PRIVATE SPINDLE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  endforeach()
+endif()

@@ -1,0 +1,38 @@
+#pragma once
+/// @file kinematics.hpp
+/// @brief Forward kinematics of all bodies and frames: placement, body twist, body acceleration.
+
+#include "spindle/algorithms/configuration.hpp"
+#include "spindle/model/data.hpp"
+
+namespace spindle {
+
+/// Placements: data.X_parent, data.oMi (and the joint motion subspaces data.S).
+void forwardKinematics(const Model& model, Data& data, ConstVectorRef q);
+/// Placements and body twists data.v [rad/s, m/s], body frame.
+void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v);
+/// Placements, body twists and body accelerations data.a (the time derivative of the body twist
+/// coordinates, without gravity).
+void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
+                       ConstVectorRef a);
+
+/// data.oMf from data.oMi (call after forwardKinematics).
+void updateFramePlacements(const Model& model, Data& data);
+/// ⁰T_f of one frame (after forwardKinematics).
+SE3 framePlacement(const Model& model, const Data& data, int frame);
+
+/// How a frame twist or Jacobian is expressed.
+enum class ReferenceFrame {
+  Body,          ///< body-fixed: (ω, v) of the frame, in the frame's own coordinates
+  Space,         ///< spatial: (ω, v) in world coordinates, v of the point at the world origin
+  WorldAligned,  ///< ω and the velocity of the frame origin, both in world coordinates
+};
+
+/// Twist of a frame (after forwardKinematics with v).
+Motion frameVelocity(const Model& model, const Data& data, int frame, ReferenceFrame ref);
+/// Acceleration of a frame (after forwardKinematics with v and a). For Body and Space this is the
+/// time derivative of the twist coordinates; for WorldAligned it is the classical acceleration
+/// (ω̇, p̈) of the frame origin.
+Motion frameAcceleration(const Model& model, const Data& data, int frame, ReferenceFrame ref);
+
+}  // namespace spindle

@@ -1,0 +1,58 @@
+#pragma once
+/// @file data.hpp
+/// @brief The preallocated workspace of the tree algorithms (one per thread).
+
+#include <vector>
+
+#include "spindle/model/model.hpp"
+
+namespace spindle {
+
+/// Everything the tree algorithms compute, sized once for a Model. Algorithms write here and
+/// allocate nothing. Per-body quantities are indexed by body; body 0 is the world.
+/// Naming: `X_parent[i]` = ᵖT_i (body i in its parent), `oMi[i]` = ⁰T_i (body i in the world).
+/// Twists `v[i]` and accelerations `a[i]` are body-fixed (in the frame of body i); `a[i]` is the
+/// classical time derivative of the body twist, ∂V_i/∂t, not including gravity.
+struct Data {
+  explicit Data(const Model& model);
+
+  std::vector<SE3> X_parent;  ///< ᵖT_i(q)
+  std::vector<SE3> oMi;       ///< ⁰T_i(q)
+  std::vector<Motion> v;      ///< body twist of body i [rad/s, m/s]
+  std::vector<Motion> a;      ///< body acceleration (without gravity)
+  std::vector<Motion> a_g;    ///< body acceleration with the gravity offset (RNEA)
+  std::vector<Force> f;       ///< wrench transmitted by joint i, in body i
+  std::vector<SE3> oMf;       ///< ⁰T_f of each Model::frames entry
+  std::vector<Motion> S;      ///< motion subspace of 1-DOF joint i in body i
+  std::vector<Motion> c;      ///< velocity product term ad_{v_i} S_i q̇_i (bias acceleration)
+
+  VectorX tau;  ///< generalized forces (RNEA output) [N m, N]
+  MatrixX M;    ///< joint-space inertia matrix (CRBA output; full symmetric)
+  VectorX nle;  ///< nonlinear effects C(q,q̇)q̇ + g(q)
+  VectorX g;    ///< generalized gravity
+  VectorX ddq;  ///< ABA output
+
+  // CRBA workspace
+  std::vector<Inertia> Ycrb;  ///< composite rigid-body inertia, in body i
+  Matrix6X F;                 ///< force-set columns of the current subtree
+
+  // ABA workspace
+  std::vector<Matrix6> IA;   ///< articulated-body inertia in body i
+  std::vector<Vector6> pA;   ///< articulated bias force in body i
+  Matrix6X U;                ///< IA S, one column per velocity coordinate
+  VectorX D_inv;             ///< (Sᵀ IA S)⁻¹ for 1-DOF joints
+  VectorX u;                 ///< τ − Sᵀ pA
+  std::vector<Matrix6> Dinv_ff;  ///< (Sᵀ IA S)⁻¹ of free-flyer joints (6×6)
+
+  // Centre of mass
+  Vector3 com = Vector3::Zero();      ///< in the world [m]
+  Vector3 vcom = Vector3::Zero();     ///< [m/s]
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Jcom;  ///< ∂com/∂v
+  std::vector<Vector3> subtree_h;     ///< first moment of mass of subtree i, world frame
+  std::vector<double> subtree_mass;
+
+  // Jacobian workspace
+  Matrix6X J;  ///< a frame Jacobian
+};
+
+}  // namespace spindle

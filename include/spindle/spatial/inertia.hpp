@@ -1,0 +1,61 @@
+#pragma once
+/// @file inertia.hpp
+/// @brief Spatial inertia of a rigid body, stored compactly as mass, first moment and rotational
+/// inertia about the frame origin.
+
+#include "spindle/spatial/se3.hpp"
+
+namespace spindle {
+
+/// Spatial mass-inertia matrix M_b of a body in its frame b (book eq. 6.54):
+///   M_b = [ I_o   m[c] ;  −m[c]   m·1 ]
+/// with m the mass [kg], c the centre of mass in b [m], and I_o the rotational inertia about the
+/// origin of b [kg m²]. Stored as (m, h = m c, I_o) so that zero-mass bodies and sums are exact.
+class Inertia {
+ public:
+  Inertia() = default;
+  Inertia(double mass, const Vector3& first_moment, const Matrix3& inertia_origin)
+      : m_(mass), h_(first_moment), I_(inertia_origin) {}
+
+  /// From mass, centre of mass c (in b) and the rotational inertia I_c about the centre of mass,
+  /// with axes parallel to b (parallel-axis theorem, book eq. 6.54).
+  static Inertia fromMassComInertia(double mass, const Vector3& com, const Matrix3& I_com);
+  static Inertia Zero() { return Inertia(); }
+
+  double mass() const { return m_; }
+  const Vector3& firstMoment() const { return h_; }
+  /// Centre of mass (zero for a massless body).
+  Vector3 com() const { return m_ > 0.0 ? Vector3(h_ / m_) : Vector3::Zero(); }
+  /// Rotational inertia about the frame origin.
+  const Matrix3& inertiaOrigin() const { return I_; }
+  /// Rotational inertia about the centre of mass.
+  Matrix3 inertiaCom() const;
+
+  /// Momentum M V of a body moving with twist V (both in b).
+  Force operator*(const Motion& V) const {
+    return {I_ * V.w + h_.cross(V.v), m_ * V.v - h_.cross(V.w)};
+  }
+  Inertia operator+(const Inertia& o) const { return {m_ + o.m_, h_ + o.h_, I_ + o.I_}; }
+  Inertia& operator+=(const Inertia& o) {
+    m_ += o.m_;
+    h_ += o.h_;
+    I_ += o.I_;
+    return *this;
+  }
+
+  /// The same body's inertia expressed in frame a, given ᵃT_b: Ad_T⁻ᵀ M_b Ad_T⁻¹ (eq. 6.59).
+  Inertia transformedBy(const SE3& aTb) const;
+
+  /// The 6×6 matrix.
+  Matrix6 matrix() const;
+
+  /// Kinetic energy ½ Vᵀ M V [J].
+  double kineticEnergy(const Motion& V) const { return 0.5 * (*this * V).dot(V); }
+
+ private:
+  double m_ = 0.0;
+  Vector3 h_ = Vector3::Zero();
+  Matrix3 I_ = Matrix3::Zero();
+};
+
+}  // namespace spindle

@@ -1,0 +1,79 @@
+#pragma once
+// Per-joint kinematics shared by the tree algorithms. One switch on the joint kind per body, no
+// virtual call, no allocation.
+
+#include <cmath>
+
+#include "spindle/model/data.hpp"
+
+namespace spindle::detail {
+
+/// Rotation about a unit axis by angle q (Rodrigues).
+inline Matrix3 axisRotation(const Vector3& a, double q) {
+  const double s = std::sin(q), c = std::cos(q), t = 1.0 - c;
+  Matrix3 R;
+  R << c + t * a.x() * a.x(), t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),
+      t * a.x() * a.y() + s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() - s * a.x(),
+      t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), c + t * a.z() * a.z();
+  return R;
+}
+
+/// ᵖT_i(q) of body i into data.X_parent[i], and its 1-DOF motion subspace into data.S[i].
+template <typename QVec>
+inline void jointPlacement(const Model& model, Data& data, int i, const QVec& q) {
+  const SE3& P = model.joint_placement[i];
+  const int iq = model.idx_q[i];
+  SE3& X = data.X_parent[i];
+  switch (model.joint_type[i]) {
+    case JointType::Revolute:
+      X.R.noalias() = P.R * axisRotation(model.axis[i], q[iq]);
+      X.p = P.p;
+      data.S[i] = Motion(model.axis[i], Vector3::Zero());
+      break;
+    case JointType::Prismatic:
+      X.R = P.R;
+      X.p.noalias() = P.p + P.R * (model.axis[i] * q[iq]);
+      data.S[i] = Motion(Vector3::Zero(), model.axis[i]);
+      break;
+    case JointType::Floating: {
+      const Quaternion quat(q[iq + 6], q[iq + 3], q[iq + 4], q[iq + 5]);
+      X.R.noalias() = P.R * quat.toRotationMatrix();
+      X.p.noalias() = P.p + P.R * Vector3(q[iq], q[iq + 1], q[iq + 2]);
+      break;
+    }
+  }
+}
+
+/// Joint velocity S q̇ in the child frame.
+template <typename VVec>
+inline Motion jointVelocity(const Model& model, const Data& data, int i, const VVec& v) {
+  const int iv = model.idx_v[i];
+  if (model.joint_type[i] == JointType::Floating)
+    return Motion(Vector3(v[iv], v[iv + 1], v[iv + 2]), Vector3(v[iv + 3], v[iv + 4], v[iv + 5]));
+  return data.S[i] * v[iv];
+}
+
+/// Column k of the motion subspace of joint i (k < nv_i), in the child frame.
+inline Motion subspaceColumn(const Model& model, const Data& data, int i, int k) {
+  if (model.joint_type[i] != JointType::Floating) return data.S[i];
+  Motion S;
+  if (k < 3)
+    S.w[k] = 1.0;
+  else
+    S.v[k - 3] = 1.0;
+  return S;
+}
+
+/// Sᵀ W for each velocity coordinate of joint i, written to out[idx_v[i] ...].
+template <typename Out>
+inline void projectForce(const Model& model, const Data& data, int i, const Force& W, Out& out) {
+  const int iv = model.idx_v[i];
+  if (model.joint_type[i] == JointType::Floating) {
+    out.template segment<3>(iv) = W.n;
+    out.template segment<3>(iv + 3) = W.f;
+  } else {
+    out[iv] = W.dot(data.S[i]);
+  }
+}
+
+}  // namespace spindle::detail

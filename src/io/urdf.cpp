@@ -1,0 +1,310 @@
+#include "spindle/io/urdf.hpp"
+
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
+#include "spindle/error.hpp"
+
+namespace spindle {
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Validation on the raw XML: urdfdom reports problems on its console and returns null, so every
+// check whose message matters is done here first, with the element's name.
+
+struct RawJoint {
+  std::string name, type, parent, child;
+  int line = 0;
+};
+
+std::string elementName(const char* kind, const std::string& name) { return std::string(kind) + " '" + name + "'"; }
+
+void checkNumbers(const std::string& file, const std::string& owner, const TiXmlElement* e) {
+  static const std::set<std::string> numeric = {"xyz",   "rpy", "value", "ixx",      "ixy",        "ixz",
+                                                "iyy",   "iyz", "izz",   "lower",    "upper",      "effort",
+                                                "velocity", "multiplier", "offset", "damping", "friction"};
+  for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+    if (!numeric.count(a->Name())) continue;
+    std::istringstream in(a->Value());
+    std::string tok;
+    while (in >> tok) {
+      char* end = nullptr;
+      const double x = std::strtod(tok.c_str(), &end);
+      const std::string where = owner + ": <" + e->Value() + " " + a->Name() + "=\"" + a->Value() + "\">";
+      if (end == tok.c_str() || *end != '\0')
+        throw ParseError(file, where, "'" + tok + "' is not a number (line " + std::to_string(e->Row()) + ")");
+      if (!std::isfinite(x))
+        throw ParseError(file, where, "'" + tok + "' is not a finite number (line " + std::to_string(e->Row()) + ")");
+    }
+  }
+  for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) checkNumbers(file, owner, c);
+}
+
+const char* attr(const TiXmlElement* e, const char* name) {
+  const char* v = e->Attribute(name);
+  return v ? v : "";
+}
+
+struct RawModel {
+  std::vector<std::string> links;
+  std::vector<RawJoint> joints;
+};
+
+RawModel validateXml(const std::string& xml, const std::string& file) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error())
+    throw ParseError(file, "line " + std::to_string(doc.ErrorRow()), std::string("malformed XML: ") + doc.ErrorDesc());
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) throw ParseError(file, "<robot>", "no <robot> root element");
+
+  RawModel raw;
+  std::set<std::string> link_set;
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    const std::string name = attr(l, "name");
+    if (name.empty()) throw ParseError(file, "<link> at line " + std::to_string(l->Row()), "has no name");
+    if (!link_set.insert(name).second) throw ParseError(file, elementName("link", name), "is defined twice");
+    checkNumbers(file, elementName("link", name), l);
+    if (const TiXmlElement* in = l->FirstChildElement("inertial")) {
+      const TiXmlElement* m = in->FirstChildElement("mass");
+      if (m && m->Attribute("value") && std::strtod(m->Attribute("value"), nullptr) < 0.0)
+        throw ParseError(file, elementName("link", name), std::string("negative mass ") + m->Attribute("value"));
+    }
+    raw.links.push_back(name);
+  }
+  if (raw.links.empty()) throw ParseError(file, "<robot>", "has no <link>");
+
+  std::set<std::string> joint_set;
+  std::map<std::string, std::string> parent_joint_of;  // child link -> joint
+  std::map<std::string, std::string> parent_link_of;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    RawJoint rj;
+    rj.name = attr(j, "name");
+    rj.type = attr(j, "type");
+    rj.line = j->Row();
+    if (rj.name.empty()) throw ParseError(file, "<joint> at line " + std::to_string(rj.line), "has no name");
+    const std::string el = elementName("joint", rj.name);
+    if (!joint_set.insert(rj.name).second) throw ParseError(file, el, "is defined twice");
+    static const std::set<std::string> types = {"revolute", "continuous", "prismatic", "fixed", "floating", "planar"};
+    if (!types.count(rj.type)) throw ParseError(file, el, "unknown joint type '" + rj.type + "'");
+    const TiXmlElement* p = j->FirstChildElement("parent");
+    const TiXmlElement* c = j->FirstChildElement("child");
+    if (!p || !p->Attribute("link")) throw ParseError(file, el, "has no <parent link=...>");
+    if (!c || !c->Attribute("link")) throw ParseError(file, el, "has no <child link=...>");
+    rj.parent = p->Attribute("link");
+    rj.child = c->Attribute("link");
+    if (!link_set.count(rj.parent)) throw ParseError(file, el, "parent link '" + rj.parent + "' is not defined");
+    if (!link_set.count(rj.child)) throw ParseError(file, el, "child link '" + rj.child + "' is not defined");
+    if (rj.parent == rj.child) throw ParseError(file, el, "connects link '" + rj.child + "' to itself");
+    if (parent_joint_of.count(rj.child))
+      throw ParseError(file, el,
+                       "child link '" + rj.child + "' already has parent joint '" + parent_joint_of[rj.child] +
+                           "' (a closed loop must be cut: a URDF describes a tree)");
+    parent_joint_of[rj.child] = rj.name;
+    parent_link_of[rj.child] = rj.parent;
+    checkNumbers(file, el, j);
+    if (rj.type == "revolute" || rj.type == "continuous" || rj.type == "prismatic") {
+      if (const TiXmlElement* ax = j->FirstChildElement("axis")) {
+        std::istringstream in(attr(ax, "xyz"));
+        double x = 0, y = 0, z = 0;
+        in >> x >> y >> z;
+        if (std::sqrt(x * x + y * y + z * z) < 1e-12) throw ParseError(file, el, "has a zero <axis>");
+      }
+    }
+    raw.joints.push_back(rj);
+  }
+
+  std::vector<std::string> roots;
+  for (const std::string& l : raw.links)
+    if (!parent_link_of.count(l)) roots.push_back(l);
+  // A cycle leaves a component without root; walking up from any of its links never ends.
+  for (const std::string& l : raw.links) {
+    std::string cur = l;
+    for (std::size_t steps = 0; parent_link_of.count(cur); ++steps) {
+      if (steps > raw.links.size())
+        throw ParseError(file, elementName("link", l), "lies on a cycle of joints (a URDF describes a tree)");
+      cur = parent_link_of[cur];
+    }
+  }
+  if (roots.size() > 1)
+    throw ParseError(file, "<robot>",
+                     "has " + std::to_string(roots.size()) + " root links ('" + roots[0] + "', '" + roots[1] +
+                         "'): every link but one needs a parent joint");
+  return raw;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+SE3 toSE3(const urdf::Pose& p) {
+  const Quaternion q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
+  return SE3(q.normalized().toRotationMatrix(), Vector3(p.position.x, p.position.y, p.position.z));
+}
+
+void inertiaWarnings(const std::string& link, double mass, const Matrix3& I, std::vector<std::string>& out) {
+  if (mass == 0.0 && I.isZero(0.0)) return;  // a massless link is a frame, not a body
+  Eigen::SelfAdjointEigenSolver<Matrix3> es(I);
+  const Vector3 l = es.eigenvalues();  // ascending
+  const double scale = std::max(l.cwiseAbs().maxCoeff(), 1e-300);
+  const std::string who = "link '" + link + "'";
+  if (mass > 0.0 && l[2] <= 0.0) {
+    out.push_back(who + ": zero rotational inertia with mass " + std::to_string(mass) + " kg");
+  } else if (l[0] < -1e-12 * scale) {
+    out.push_back(who + ": indefinite rotational inertia (smallest principal moment " + std::to_string(l[0]) + ")");
+  } else if (l[0] + l[1] < l[2] * (1.0 - 1e-9)) {
+    out.push_back(who + ": rotational inertia violates the triangle inequality (principal moments " +
+                  std::to_string(l[0]) + ", " + std::to_string(l[1]) + ", " + std::to_string(l[2]) + ")");
+  }
+}
+
+}  // namespace
+
+Model loadUrdfString(const std::string& xml, const std::string& file, const UrdfOptions& options) {
+  const RawModel raw = validateXml(xml, file);
+
+  urdf::ModelInterfaceSharedPtr u;
+  try {
+    u = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    throw ParseError(file, "<robot>", std::string("urdfdom rejected the file: ") + e.what());
+  }
+  if (!u) throw ParseError(file, "<robot>", "urdfdom rejected the file (see its console message above)");
+
+  Model model;
+  model.name = u->getName();
+  model.source_file = file;
+  std::vector<std::string> warnings;
+
+  // Link -> (body, placement of the link frame in the body frame).
+  std::map<std::string, std::pair<int, SE3>> link_body;
+  const std::string root = u->getRoot()->name;
+
+  auto add_body = [&](int parent, JointType type, const Vector3& axis, const SE3& placement, const std::string& link,
+                      const std::string& joint, const JointLimits& lim) {
+    model.parent.push_back(parent);
+    model.joint_type.push_back(type);
+    model.axis.push_back(axis);
+    model.joint_placement.push_back(placement);
+    model.inertia.push_back(Inertia::Zero());
+    model.body_name.push_back(link);
+    model.joint_name.push_back(joint);
+    model.limits.push_back(lim);
+    return static_cast<int>(model.parent.size()) - 1;
+  };
+  add_body(-1, JointType::Revolute, Vector3::UnitZ(), SE3(), options.floating_base ? "world" : root, "", {});
+  if (options.floating_base) {
+    model.floating_base = true;
+    const int b = add_body(0, JointType::Floating, Vector3::Zero(), SE3(), root, options.floating_joint_name, {});
+    link_body[root] = {b, SE3()};
+  } else {
+    link_body[root] = {0, SE3()};
+  }
+
+  // Stable topological order: the earliest joint (in the document) whose parent link is placed.
+  std::vector<bool> done(raw.joints.size(), false);
+  for (std::size_t placed = 0; placed < raw.joints.size();) {
+    bool progress = false;
+    for (std::size_t k = 0; k < raw.joints.size(); ++k) {
+      if (done[k] || !link_body.count(raw.joints[k].parent)) continue;
+      const RawJoint& rj = raw.joints[k];
+      const urdf::JointConstSharedPtr j = u->getJoint(rj.name);
+      const auto [pbody, pplace] = link_body[rj.parent];
+      const SE3 placement = pplace * toSE3(j->parent_to_joint_origin_transform);
+      const std::string el = elementName("joint", rj.name);
+      done[k] = true;
+      ++placed;
+      progress = true;
+      if (j->type == urdf::Joint::FIXED) {
+        link_body[rj.child] = {pbody, placement};
+        break;  // restart so that document order is kept for what becomes placeable
+      }
+      if (j->type == urdf::Joint::PLANAR) throw ModelError(file, el, "planar joints are not supported");
+      JointLimits lim;
+      if (j->limits) {
+        if (j->type != urdf::Joint::CONTINUOUS) {
+          lim.lower = j->limits->lower;
+          lim.upper = j->limits->upper;
+          if (lim.lower > lim.upper)
+            throw ParseError(file, el, "lower limit " + std::to_string(lim.lower) + " exceeds upper limit " +
+                                           std::to_string(lim.upper));
+        }
+        if (j->limits->velocity > 0.0) lim.velocity = j->limits->velocity;
+        if (j->limits->effort > 0.0) lim.effort = j->limits->effort;
+      }
+      JointType type = JointType::Revolute;
+      Vector3 axis(j->axis.x, j->axis.y, j->axis.z);
+      if (j->type == urdf::Joint::PRISMATIC) type = JointType::Prismatic;
+      if (j->type == urdf::Joint::FLOATING) {
+        type = JointType::Floating;
+        axis.setZero();
+      } else {
+        if (axis.norm() < 1e-12) throw ParseError(file, el, "has a zero <axis>");
+        axis.normalize();
+      }
+      const int b = add_body(pbody, type, axis, placement, rj.child, rj.name, lim);
+      link_body[rj.child] = {b, SE3()};
+      if (j->mimic) model.mimics.push_back({rj.name, j->mimic->joint_name, j->mimic->multiplier, j->mimic->offset});
+      break;
+    }
+    if (!progress) throw ParseError(file, "<robot>", "joints do not form a tree rooted at '" + root + "'");
+  }
+
+  // Frames in document order, and inertias folded into the body that carries each link.
+  for (const std::string& name : raw.links) {
+    const auto it = link_body.find(name);
+    if (it == link_body.end()) throw ParseError(file, elementName("link", name), "is not connected to the root '" + root + "'");
+    const auto [body, placement] = it->second;
+    model.frames.push_back({name, body, placement});
+    const urdf::LinkConstSharedPtr link = u->getLink(name);
+    if (!link->inertial) continue;
+    const urdf::Inertial& in = *link->inertial;
+    Matrix3 I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    if (in.mass < 0.0) throw ParseError(file, elementName("link", name), "negative mass " + std::to_string(in.mass));
+    inertiaWarnings(name, in.mass, I, warnings);
+    const SE3 com_frame = toSE3(in.origin);
+    const Matrix3 I_link = com_frame.R * I * com_frame.R.transpose();
+    const Inertia link_inertia = Inertia::fromMassComInertia(in.mass, com_frame.p, I_link);
+    if (body == 0) continue;  // welded to the world: no dynamics
+    model.inertia[body] += link_inertia.transformedBy(placement);
+  }
+  for (const Mimic& m : model.mimics)
+    if (!u->getJoint(m.source))
+      throw ParseError(file, elementName("joint", m.joint), "mimics joint '" + m.source + "', which is not defined");
+
+  model.finalize();
+
+  // A subtree without mass hanging from a joint makes the mass matrix singular.
+  std::vector<double> sub_mass(model.nbodies, 0.0), sub_inertia(model.nbodies, 0.0);
+  for (int i = model.nbodies - 1; i >= 1; --i) {
+    sub_mass[i] += model.inertia[i].mass();
+    sub_inertia[i] += model.inertia[i].inertiaOrigin().trace();
+    if (sub_mass[i] == 0.0 && sub_inertia[i] == 0.0)
+      warnings.push_back("link '" + model.body_name[i] + "': joint '" + model.joint_name[i] +
+                         "' moves no mass (the mass matrix is singular)");
+    sub_mass[model.parent[i]] += sub_mass[i];
+    sub_inertia[model.parent[i]] += sub_inertia[i];
+  }
+
+  if (options.strict && !warnings.empty()) throw ModelError(file, "strict mode", warnings.front());
+  model.warnings = std::move(warnings);
+  return model;
+}
+
+Model loadUrdf(const std::string& path, const UrdfOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path, "", "cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return loadUrdfString(ss.str(), path, options);
+}
+
+}  // namespace spindle

@@ -1,0 +1,36 @@
+#include "spindle/spatial/inertia.hpp"
+
+namespace spindle {
+
+Inertia Inertia::fromMassComInertia(double mass, const Vector3& com, const Matrix3& I_com) {
+  const Matrix3 C = skew(com);
+  return {mass, mass * com, I_com - mass * C * C};
+}
+
+Matrix3 Inertia::inertiaCom() const {
+  if (m_ <= 0.0) return I_;
+  const Matrix3 H = skew(h_);
+  return I_ + H * H / m_;
+}
+
+Inertia Inertia::transformedBy(const SE3& T) const {
+  // With h' = R h + m p: I'_o = R I_o Rᵀ − ([Rh][p] + [p][Rh] + m [p]²); no division by m, so
+  // massless bodies stay exact.
+  const Vector3 Rh = T.R * h_;
+  const Matrix3 P = skew(T.p);
+  const Matrix3 RH = skew(Rh);
+  Matrix3 I = T.R * I_ * T.R.transpose() - (RH * P + P * RH + m_ * P * P);
+  return {m_, Rh + m_ * T.p, I};
+}
+
+Matrix6 Inertia::matrix() const {
+  Matrix6 M;
+  const Matrix3 H = skew(h_);
+  M.topLeftCorner<3, 3>() = I_;
+  M.topRightCorner<3, 3>() = H;
+  M.bottomLeftCorner<3, 3>() = -H;
+  M.bottomRightCorner<3, 3>() = m_ * Matrix3::Identity();
+  return M;
+}
+
+}  // namespace spindle

@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(spindle_test_support STATIC support/test_models.cpp)
+target_include_directories(spindle_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(spindle_test_support PUBLIC spindle GTest::gtest)
+target_compile_definitions(spindle_test_support PUBLIC SPINDLE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+                                                       SPINDLE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+function(spindle_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE spindle_test_support GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
+endfunction()
+
+file(GLOB SPATIAL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/spatial/*.cpp)
+file(GLOB IO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+file(GLOB ALGORITHM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/algorithms/*.cpp)
+spindle_test(test_spatial ${SPATIAL_TESTS})
+spindle_test(test_io ${IO_TESTS})
+spindle_test(test_algorithms ${ALGORITHM_TESTS})
+
+# Allocation counting replaces the global operator new, so it gets its own executable.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/alloc/test_no_allocation.cpp)
+  spindle_test(test_no_allocation alloc/test_no_allocation.cpp)
+endif()
+
+if(SPINDLE_WITH_MUJOCO AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/CMakeLists.txt)
+  add_subdirectory(mujoco)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()

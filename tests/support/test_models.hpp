@@ -1,0 +1,32 @@
+#pragma once
+// Models and helpers shared by the tests.
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "spindle/io/urdf.hpp"
+#include "spindle/model/data.hpp"
+
+namespace spindle::test {
+
+/// Absolute path of a file under the project's models/ directory.
+std::string modelPath(const std::string& relative);
+/// Absolute path of a file under tests/data/.
+std::string dataPath(const std::string& relative);
+
+/// A named test model: the KUKA iiwa (7 DOF), the RH5 leg spanning tree (18 DOF), the full RH5
+/// spanning tree with a free flyer (83 DOF), and RH5 legs with a free flyer.
+struct NamedModel {
+  std::string name;
+  Model model;
+};
+const std::vector<NamedModel>& treeModels();
+
+/// Random vector with entries in [-1, 1].
+VectorX randomVector(int n, std::mt19937& rng);
+
+/// ‖a − b‖∞ / max(1, ‖b‖∞).
+double relErr(const MatrixX& a, const MatrixX& b);
+
+}  // namespace spindle::test
