@@ -15,10 +15,13 @@ endfunction()
 
 file(GLOB SPATIAL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/spatial/*.cpp)
 file(GLOB IO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
-file(GLOB ALGORITHM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/algorithms/*.cpp)
-spindle_test(test_spatial ${SPATIAL_TESTS})
-spindle_test(test_io ${IO_TESTS})
-spindle_test(test_algorithms ${ALGORITHM_TESTS})
+file(GLOB ALGORITHMS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/algorithms/*.cpp)
+foreach(suite spatial io algorithms)
+  string(TOUPPER ${suite} upper)
+  if(${upper}_TESTS)
+    spindle_test(test_${suite} ${${upper}_TESTS})
+  endif()
+endforeach()
 
 # Allocation counting replaces the global operator new, so it gets its own executable.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/alloc/test_no_allocation.cpp)

@@ -22,8 +22,9 @@ Matrix3 expSO3(const Vector3& w) {
 
 Vector3 logSO3(const Matrix3& R) {
   const double c = std::max(-1.0, std::min(1.0, 0.5 * (R.trace() - 1.0)));
-  const double t = std::acos(c);
   const Vector3 s = unskew(R);  // = sin(t) * axis
+  // atan2 rather than acos: acos loses half the digits near t = 0 and t = π.
+  const double t = std::atan2(s.norm(), c);
   if (t < 1e-4) return (1.0 + t * t / 6.0) * s;
   if (M_PI - t > 1e-4) return (t / std::sin(t)) * s;
   // Near π the antisymmetric part vanishes; read the axis from the symmetric part
@@ -60,12 +61,13 @@ Motion logSE3(const SE3& T) {
   const double t2 = w.squaredNorm();
   const double t = std::sqrt(t2);
   const Matrix3 W = skew(w);
-  // Inverse of the left Jacobian: 1 - W/2 + (1/t² - (1+cos t)/(2 t sin t)) W².
+  // Inverse of the left Jacobian: 1 - W/2 + (1/t² - cot(t/2)/(2t)) W². The cotangent form stays
+  // accurate up to t = π, where (1 + cos t)/sin t is 0/0.
   double d;
   if (t < 1e-4) {
     d = 1.0 / 12.0 + t2 / 720.0;
   } else {
-    d = 1.0 / t2 - (1.0 + std::cos(t)) / (2.0 * t * std::sin(t));
+    d = 1.0 / t2 - 1.0 / (2.0 * t * std::tan(0.5 * t));
   }
   const Matrix3 Jinv = Matrix3::Identity() - 0.5 * W + d * W * W;
   return {w, Jinv * T.p};
