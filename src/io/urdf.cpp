@@ -34,17 +34,26 @@ void checkNumbers(const std::string& file, const std::string& owner, const TiXml
                                                 "velocity", "multiplier", "offset", "damping", "friction"};
   for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
     if (!numeric.count(a->Name())) continue;
+    const std::string where = owner + ": <" + e->Value() + " " + a->Name() + "=\"" + a->Value() + "\">";
+    const std::string line = " (line " + std::to_string(e->Row()) + ")";
     std::istringstream in(a->Value());
     std::string tok;
+    std::size_t count = 0;
     while (in >> tok) {
       char* end = nullptr;
       const double x = std::strtod(tok.c_str(), &end);
-      const std::string where = owner + ": <" + e->Value() + " " + a->Name() + "=\"" + a->Value() + "\">";
-      if (end == tok.c_str() || *end != '\0')
-        throw ParseError(file, where, "'" + tok + "' is not a number (line " + std::to_string(e->Row()) + ")");
-      if (!std::isfinite(x))
-        throw ParseError(file, where, "'" + tok + "' is not a finite number (line " + std::to_string(e->Row()) + ")");
+      if (end == tok.c_str() || *end != '\0') throw ParseError(file, where, "'" + tok + "' is not a number" + line);
+      if (!std::isfinite(x)) throw ParseError(file, where, "'" + tok + "' is not a finite number" + line);
+      ++count;
     }
+    // urdfdom rejects a wrong count without naming the element, or (inside <inertial>) silently
+    // drops the whole inertia: check it here.
+    const std::string name = a->Name();
+    const std::size_t expected = (name == "xyz" || name == "rpy") ? 3 : 1;
+    if (count != expected)
+      throw ParseError(file, where,
+                       "expects " + std::to_string(expected) + (expected == 1 ? " number" : " numbers") + ", found " +
+                           std::to_string(count) + line);
   }
   for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) checkNumbers(file, owner, c);
 }
@@ -75,9 +84,17 @@ RawModel validateXml(const std::string& xml, const std::string& file) {
     if (!link_set.insert(name).second) throw ParseError(file, elementName("link", name), "is defined twice");
     checkNumbers(file, elementName("link", name), l);
     if (const TiXmlElement* in = l->FirstChildElement("inertial")) {
+      // urdfdom logs an incomplete <inertial> but keeps the link with a zero inertia: reject it.
+      const std::string el = elementName("link", name);
+      const std::string line = " (line " + std::to_string(in->Row()) + ")";
       const TiXmlElement* m = in->FirstChildElement("mass");
-      if (m && m->Attribute("value") && std::strtod(m->Attribute("value"), nullptr) < 0.0)
-        throw ParseError(file, elementName("link", name), std::string("negative mass ") + m->Attribute("value"));
+      if (!m || !m->Attribute("value")) throw ParseError(file, el, "<inertial> has no <mass value=...>" + line);
+      if (std::strtod(m->Attribute("value"), nullptr) < 0.0)
+        throw ParseError(file, el, std::string("negative mass ") + m->Attribute("value"));
+      const TiXmlElement* I = in->FirstChildElement("inertia");
+      if (!I) throw ParseError(file, el, "<inertial> has no <inertia>" + line);
+      for (const char* k : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"})
+        if (!I->Attribute(k)) throw ParseError(file, el, std::string("<inertia> has no ") + k + " attribute" + line);
     }
     raw.links.push_back(name);
   }
@@ -119,6 +136,19 @@ RawModel validateXml(const std::string& xml, const std::string& file) {
         in >> x >> y >> z;
         if (std::sqrt(x * x + y * y + z * z) < 1e-12) throw ParseError(file, el, "has a zero <axis>");
       }
+    }
+    // What urdfdom requires of <limit> and <mimic>, checked here so that the message names the joint.
+    if (const TiXmlElement* lim = j->FirstChildElement("limit")) {
+      for (const char* k : {"effort", "velocity"})
+        if (!lim->Attribute(k))
+          throw ParseError(file, el, std::string("<limit> has no ") + k + " attribute (line " +
+                                         std::to_string(lim->Row()) + ")");
+    } else if (rj.type == "revolute" || rj.type == "prismatic") {
+      throw ParseError(file, el, "a " + rj.type + " joint needs <limit effort=... velocity=...>");
+    }
+    if (const TiXmlElement* mi = j->FirstChildElement("mimic")) {
+      if (!mi->Attribute("joint")) throw ParseError(file, el, "<mimic> has no joint attribute");
+      if (rj.name == mi->Attribute("joint")) throw ParseError(file, el, "mimics itself");
     }
     raw.joints.push_back(rj);
   }
@@ -208,12 +238,45 @@ Model loadUrdfString(const std::string& xml, const std::string& file, const Urdf
     link_body[root] = {0, SE3()};
   }
 
-  // Stable topological order: the earliest joint (in the document) whose parent link is placed.
+  // Stable topological order: fixed joints as soon as they can be placed, then the movable joint
+  // that comes first (in joint_order if given, else in the document) among those whose parent
+  // link is placed.
+  std::vector<int> rank(raw.joints.size());
+  {
+    std::map<std::string, int> order;
+    for (std::size_t k = 0; k < options.joint_order.size(); ++k) {
+      if (!order.emplace(options.joint_order[k], static_cast<int>(k)).second)
+        throw ModelError(file, elementName("joint", options.joint_order[k]), "is listed twice in the joint order");
+    }
+    std::set<std::string> movable;
+    for (std::size_t k = 0; k < raw.joints.size(); ++k) {
+      const RawJoint& rj = raw.joints[k];
+      if (rj.type == "fixed") {
+        rank[k] = -1;
+        continue;
+      }
+      movable.insert(rj.name);
+      if (options.joint_order.empty()) {
+        rank[k] = static_cast<int>(k);
+      } else if (auto it = order.find(rj.name); it != order.end()) {
+        rank[k] = it->second;
+      } else {
+        throw ModelError(file, elementName("joint", rj.name), "is a movable joint missing from the given joint order");
+      }
+    }
+    for (const std::string& name : options.joint_order)
+      if (!movable.count(name))
+        throw ModelError(file, elementName("joint", name), "is in the joint order but is not a movable joint of the URDF");
+  }
   std::vector<bool> done(raw.joints.size(), false);
   for (std::size_t placed = 0; placed < raw.joints.size();) {
     bool progress = false;
+    std::size_t best = raw.joints.size();
     for (std::size_t k = 0; k < raw.joints.size(); ++k) {
       if (done[k] || !link_body.count(raw.joints[k].parent)) continue;
+      if (best == raw.joints.size() || rank[k] < rank[best]) best = k;
+    }
+    auto place = [&](std::size_t k) {
       const RawJoint& rj = raw.joints[k];
       const urdf::JointConstSharedPtr j = u->getJoint(rj.name);
       const auto [pbody, pplace] = link_body[rj.parent];
@@ -224,7 +287,7 @@ Model loadUrdfString(const std::string& xml, const std::string& file, const Urdf
       progress = true;
       if (j->type == urdf::Joint::FIXED) {
         link_body[rj.child] = {pbody, placement};
-        break;  // restart so that document order is kept for what becomes placeable
+        return;
       }
       if (j->type == urdf::Joint::PLANAR) throw ModelError(file, el, "planar joints are not supported");
       JointLimits lim;
@@ -252,8 +315,8 @@ Model loadUrdfString(const std::string& xml, const std::string& file, const Urdf
       const int b = add_body(pbody, type, axis, placement, rj.child, rj.name, lim);
       link_body[rj.child] = {b, SE3()};
       if (j->mimic) model.mimics.push_back({rj.name, j->mimic->joint_name, j->mimic->multiplier, j->mimic->offset});
-      break;
-    }
+    };
+    if (best < raw.joints.size()) place(best);
     if (!progress) throw ParseError(file, "<robot>", "joints do not form a tree rooted at '" + root + "'");
   }
 
@@ -275,6 +338,14 @@ Model loadUrdfString(const std::string& xml, const std::string& file, const Urdf
     const Inertia link_inertia = Inertia::fromMassComInertia(in.mass, com_frame.p, I_link);
     if (body == 0) continue;  // welded to the world: no dynamics
     model.inertia[body] += link_inertia.transformedBy(placement);
+  }
+  if (!options.joint_order.empty()) {
+    // A child listed before its parent cannot keep its place in a regular numbering.
+    for (std::size_t k = 0; k < options.joint_order.size(); ++k)
+      if (model.joint_name[k + 1 + (options.floating_base ? 1 : 0)] != options.joint_order[k])
+        throw ModelError(file, elementName("joint", options.joint_order[k]),
+                         "comes before the joint that carries its parent link in the given joint order "
+                         "(a spanning-tree order must list parents first)");
   }
   for (const Mimic& m : model.mimics)
     if (!u->getJoint(m.source))

@@ -3,6 +3,7 @@
 /// @brief Building a Model from a URDF file (through urdfdom), with input validation.
 
 #include <string>
+#include <vector>
 
 #include "spindle/model/model.hpp"
 
@@ -16,6 +17,10 @@ struct UrdfOptions {
   /// Turn warnings about physically implausible data (zero or indefinite rotational inertia,
   /// inertias violating the triangle inequality, massless leaves on joints) into errors.
   bool strict = false;
+  /// If not empty: number the movable joints in exactly this order (the modular graph enumeration
+  /// of a submechanism file). Every movable joint must be listed once and every parent joint must
+  /// come before its children; otherwise loading throws ModelError naming the joint.
+  std::vector<std::string> joint_order;
 };
 
 /// Loads a URDF file. Throws ParseError for malformed or inconsistent files (naming the file, the
