@@ -20,6 +20,7 @@ find_package(urdfdom REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(CLI11 QUIET)
+find_package(yaml-cpp REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SPINDLE_NATIVE)
@@ -30,24 +31,11 @@ if(SPINDLE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-add_library(spindle
-  src/error.cpp
-  src/spatial/se3.cpp
-  src/spatial/inertia.cpp
-  src/model/model.cpp
-  src/model/data.cpp
-  src/io/urdf.cpp
-  src/algorithms/configuration.cpp
-  src/algorithms/kinematics.cpp
-  src/algorithms/jacobian.cpp
-  src/algorithms/rnea.cpp
-  src/algorithms/crba.cpp
-  src/algorithms/aba.cpp
-  src/algorithms/center_of_mass.cpp
-  src/algorithms/energy.cpp
-)
+# Every .cpp under src/ belongs to the library (one concept per file, mirroring include/).
+file(GLOB_RECURSE SPINDLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(spindle ${SPINDLE_SOURCES})
 target_include_directories(spindle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(spindle PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} PkgConfig::TINYXML)
+target_link_libraries(spindle PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} PkgConfig::TINYXML yaml-cpp)
 target_include_directories(spindle PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(spindle PUBLIC SPINDLE_VERSION="${PROJECT_VERSION}")
 

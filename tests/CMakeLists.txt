@@ -13,13 +13,11 @@ function(spindle_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
 endfunction()
 
-file(GLOB SPATIAL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/spatial/*.cpp)
-file(GLOB IO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
-file(GLOB ALGORITHMS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/algorithms/*.cpp)
-foreach(suite spatial io algorithms)
-  string(TOUPPER ${suite} upper)
-  if(${upper}_TESTS)
-    spindle_test(test_${suite} ${${upper}_TESTS})
+# One executable per directory of test sources.
+foreach(suite spatial io algorithms submechanisms hybrid)
+  file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
+  if(suite_sources)
+    spindle_test(test_${suite} ${suite_sources})
   endif()
 endforeach()
 

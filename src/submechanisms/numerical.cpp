@@ -1,0 +1,341 @@
+#include "spindle/submechanisms/numerical.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "spindle/algorithms/jacobian.hpp"
+#include "spindle/error.hpp"
+#include "spindle/io/urdf.hpp"
+
+namespace spindle {
+
+namespace {
+
+int indexOf(const std::vector<std::string>& list, const std::string& name) {
+  const auto it = std::find(list.begin(), list.end(), name);
+  return it == list.end() ? -1 : static_cast<int>(it - list.begin());
+}
+
+std::vector<int> activeOf(const ModuleSpec& spec) {
+  std::vector<int> idx;
+  for (const std::string& a : spec.active) idx.push_back(indexOf(spec.spanning_tree, a));
+  return idx;
+}
+
+int sizeOf(const ModuleSpec& s) { return static_cast<int>(s.spanning_tree.size()); }
+
+// Normal-equation solver for the small, tall, full-column-rank systems of loop closure. Allocation
+// free once sized; the LLT fails (and we report a singular configuration) when K loses rank.
+struct LeastSquares {
+  MatrixX A;  // rows × cols, filled by the caller
+  MatrixX N;
+  Eigen::LLT<MatrixX> llt;
+  void resize(int rows, int cols) {
+    A = MatrixX::Zero(rows, cols);
+    N = MatrixX::Zero(cols, cols);
+    llt = Eigen::LLT<MatrixX>(cols);
+  }
+  bool factor() {
+    N.noalias() = A.transpose() * A;
+    llt.compute(N);
+    if (llt.info() != Eigen::Success) return false;
+    // Reject near-singular K: the smallest pivot of the Cholesky factor measures σ_min(A).
+    const double dmin = llt.matrixLLT().diagonal().minCoeff();
+    const double dmax = llt.matrixLLT().diagonal().maxCoeff();
+    return dmin > 1e-9 * std::max(1.0, dmax);
+  }
+  // x = A⁺ b for each column of b (in place in x, which must be cols × k).
+  template <typename B, typename X>
+  void solve(const B& b, X& x) const {
+    x.noalias() = A.transpose() * b;
+    llt.solveInPlace(x);
+  }
+};
+
+}  // namespace
+
+namespace {
+// Rotational rows of a cut joint (see the class comment): for each constrained axis c, a unit b ⊥ c
+// fixed in the successor and a = c × b fixed in the predecessor, so φ = aᵀ R_rel b has
+// φ̇ = cᵀ ω_rel at R_rel = 1.
+void buildRows(const LoopConstraintSpec& lc, NumericalModule::Cut& c, const std::string& where) {
+  std::vector<Vector3> rot;
+  for (const ConstraintAxis& ax : lc.axes) {
+    const Vector3 w = ax.axis.head<3>(), v = ax.axis.tail<3>();
+    if (w.norm() > 1e-12 && v.norm() > 1e-12)
+      throw ModelError("", where, "constraint axis '" + ax.name + "' mixes rotation and translation; give them separately");
+    if (w.norm() > 1e-12) rot.push_back(w.normalized());
+  }
+  auto orthogonalTo = [](const Vector3& c, const Vector3& e) { return Vector3((e - e.dot(c) * c).normalized()); };
+  std::vector<Vector3> b_of(rot.size());
+  if (rot.size() == 1) {
+    const Vector3& cx = rot[0];
+    const Vector3 f1 = std::abs(cx.z()) < 0.9 ? orthogonalTo(cx, Vector3::UnitZ()) : orthogonalTo(cx, Vector3::UnitY());
+    b_of[0] = f1.cross(cx);
+  } else if (rot.size() == 2) {
+    const Vector3 f = rot[0].cross(rot[1]);
+    if (f.norm() < 1e-9) throw ModelError("", where, "two rotational constraint axes are parallel");
+    b_of[0] = b_of[1] = f.normalized();
+    if (std::abs(rot[0].dot(rot[1])) > 1e-9) throw ModelError("", where, "rotational constraint axes must be orthogonal");
+  } else {
+    for (std::size_t j = 0; j < rot.size(); ++j) {
+      const Vector3& cx = rot[j];
+      b_of[j] = std::abs(cx.z()) < 0.9 ? orthogonalTo(cx, Vector3::UnitZ()) : orthogonalTo(cx, Vector3::UnitY());
+    }
+  }
+  std::size_t r = 0;
+  for (const ConstraintAxis& ax : lc.axes) {
+    const Vector3 w = ax.axis.head<3>(), v = ax.axis.tail<3>();
+    if (w.norm() > 1e-12) {
+      c.rotational.push_back(true);
+      c.b.push_back(b_of[r]);
+      c.a.push_back(rot[r].cross(b_of[r]));
+      ++r;
+    } else {
+      if (v.norm() < 1e-12) throw ModelError("", where, "constraint axis '" + ax.name + "' is zero");
+      c.rotational.push_back(false);
+      c.a.push_back(v.normalized());
+      c.b.push_back(Vector3::Zero());
+    }
+  }
+}
+
+}  // namespace
+
+struct NumericalModule::Work final : ModuleWorkspace {
+  explicit Work(const Model& m, int n, int rows, int n_dep, int n_nonactive)
+      : data(m), q(VectorX::Zero(n)), qd(VectorX::Zero(n)), phi(VectorX::Zero(rows)), k(VectorX::Zero(rows)),
+        qm(m.neutral()), vm(VectorX::Zero(m.nv)), Km(MatrixX::Zero(rows, m.nv)), K(MatrixX::Zero(rows, n)),
+        Jp(6, m.nv), Js(6, m.nv), step(VectorX::Zero(std::max(n_dep, n_nonactive))),
+        Ki(MatrixX::Zero(rows, 0)), Gd(MatrixX::Zero(n_dep, 0)), gd(VectorX::Zero(n_dep)) {
+    dep.resize(rows, n_dep);
+    nonactive.resize(rows, n_nonactive);
+  }
+  Data data;
+  VectorX q, qd, phi, k;  // module coordinates
+  VectorX qm, vm;         // the same in the coordinates of the module model
+  MatrixX Km;             // constraint Jacobian over all model coordinates
+  MatrixX K;              // ... and over the module's joints
+  Matrix6X Jp, Js;
+  VectorX step;
+  LeastSquares dep, nonactive;
+  MatrixX Ki, Gd;
+  VectorX gd;
+};
+
+NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& source, const std::string& tree_urdf,
+                                 const NumericalOptions& options)
+    : Submechanism(spec, sizeOf(spec), sizeOf(spec), static_cast<int>(spec.independent.size()),
+                   static_cast<int>(spec.independent.size()), static_cast<int>(spec.loop_constraints.size()),
+                   activeOf(spec)),
+      source_(source),
+      options_(options) {
+  const std::string who = "module '" + spec.label() + "'";
+  if (spec.loop_constraints.empty()) throw ModelError(source, who, "a NUMERICAL module needs loop_constraints");
+  if (!spec.file_path.empty()) {
+    UrdfOptions uo;
+    uo.joint_order = spec.spanning_tree;
+    urdf_ = spec.file_path;
+    model_ = loadUrdf(urdf_, uo);
+  } else if (!tree_urdf.empty()) {
+    urdf_ = tree_urdf;
+    model_ = loadUrdf(urdf_);
+  } else {
+    throw ModelError(source, who, "a NUMERICAL module needs a file_path to its URDF");
+  }
+  for (const std::string& j : spec.spanning_tree) {
+    const int b = model_.jointIndex(j);
+    if (model_.joint_type[b] == JointType::Floating)
+      throw ModelError(urdf_, who, "free-flyer joints cannot be part of a NUMERICAL module");
+    model_q_.push_back(model_.idx_q[b]);
+    model_v_.push_back(model_.idx_v[b]);
+  }
+  for (int a : activeIndex())
+    if (a < 0) throw ModelError(source, who, "an active joint is not in its spanning tree");
+
+  for (int k = 0; k < n(); ++k) {
+    if (indexOf(spec.independent, spec.spanning_tree[k]) < 0) dep_idx_.push_back(k);
+    if (std::find(activeIndex().begin(), activeIndex().end(), k) == activeIndex().end()) nonactive_idx_.push_back(k);
+  }
+  for (const std::string& y : spec.independent) {
+    const int k = indexOf(spec.spanning_tree, y);
+    if (k < 0) throw ModelError(source, who, "independent joint '" + y + "' is not in its spanning tree");
+    indep_idx_.push_back(k);
+  }
+
+  // Cut frames from the module assembled at q = 0 (eqs. 18.1–18.4 with ᵖT_k = 1).
+  Data d(model_);
+  forwardKinematics(model_, d, model_.neutral());
+  for (const LoopConstraintSpec& lc : spec.loop_constraints) {
+    const std::string where = who + ": cut joint '" + lc.cut_joint + "'";
+    const auto pf = model_.findFrame(lc.predecessor_body), sf = model_.findFrame(lc.successor_body);
+    if (!pf) throw ModelError(urdf_, where, "predecessor body '" + lc.predecessor_body + "' is not a link");
+    if (!sf) throw ModelError(urdf_, where, "successor body '" + lc.successor_body + "' is not a link");
+    if (lc.axes.empty()) throw ModelError(source, where, "has no constraint axes");
+    Cut c;
+    c.pred_frame = *pf;
+    c.succ_frame = *sf;
+    c.succ_T_cut = framePlacement(model_, d, *sf).inverse() * framePlacement(model_, d, *pf);
+    buildRows(lc, c, where);
+    rows_ += static_cast<int>(lc.axes.size());
+    cuts_.push_back(c);
+  }
+  const int mobility = n() - m();
+  if (rows_ < mobility)
+    throw ModelError(source, who,
+                     std::to_string(rows_) + " constraint rows cannot fix " + std::to_string(mobility) +
+                         " dependent joints (n = " + std::to_string(n()) + ", m = " + std::to_string(m()) + ")");
+
+  // The module must be assembled at q = 0 with a regular constraint Jacobian there.
+  ModuleState s = createState();
+  const VectorX r = residual(s.q);
+  if (r.cwiseAbs().maxCoeff() > 1e-6) {
+    std::ostringstream msg;
+    msg << "the module URDF is not assembled at q = 0 (constraint residual " << r.cwiseAbs().maxCoeff()
+        << "); check predecessor/successor bodies";
+    throw ModelError(urdf_, who, msg.str());
+  }
+}
+
+ModuleState NumericalModule::createState() const {
+  ModuleState s = Submechanism::createState();
+  s.work = std::make_unique<Work>(model_, n(), rows_, static_cast<int>(dep_idx_.size()), static_cast<int>(nonactive_idx_.size()));
+  auto& w = static_cast<Work&>(*s.work);
+  w.Ki.resize(rows_, m());
+  w.Gd.resize(static_cast<int>(dep_idx_.size()), m());
+  return s;
+}
+
+void NumericalModule::evaluate(Work& w, const VectorX& q, bool with_jacobian) const {
+  for (int k = 0; k < n(); ++k) w.qm[model_q_[k]] = q[k];
+  forwardKinematics(model_, w.data, w.qm);
+  int row = 0;
+  for (const Cut& c : cuts_) {
+    const SE3 Tp = framePlacement(model_, w.data, c.pred_frame);
+    const SE3 Ts = framePlacement(model_, w.data, c.succ_frame);
+    const SE3 Tc = Ts * c.succ_T_cut;
+    const Vector3 r = Tc.p - Tp.p;
+    const Vector3 p_rel = Tp.R.transpose() * r;
+    const Matrix3 R_rel = Tp.R.transpose() * Tc.R;
+    const int na = static_cast<int>(c.a.size());
+    for (int j = 0; j < na; ++j) w.phi[row + j] = c.rotational[j] ? c.a[j].dot(R_rel * c.b[j]) : c.a[j].dot(p_rel);
+    if (with_jacobian) {
+      frameJacobian(model_, w.data, c.pred_frame, ReferenceFrame::WorldAligned, w.Jp);
+      frameJacobian(model_, w.data, c.succ_frame, ReferenceFrame::WorldAligned, w.Js);
+      const Matrix3 rho = skew(Tc.p - Ts.p), rx = skew(r);
+      for (int col = 0; col < model_.nv; ++col) {
+        const Vector3 wp = w.Jp.col(col).head<3>(), vp = w.Jp.col(col).tail<3>();
+        const Vector3 ws = w.Js.col(col).head<3>(), vc = w.Js.col(col).tail<3>() - rho * ws;
+        const Vector3 jw = Tp.R.transpose() * (ws - wp);              // ω_rel in the cut frame
+        const Vector3 jv = Tp.R.transpose() * (vc - vp + rx * wp);    // d/dt p_rel
+        for (int j = 0; j < na; ++j)
+          w.Km(row + j, col) = c.rotational[j] ? jw.dot((R_rel * c.b[j]).cross(c.a[j])) : c.a[j].dot(jv);
+      }
+    }
+    row += na;
+  }
+  if (with_jacobian)
+    for (int k = 0; k < n(); ++k) w.K.col(k) = w.Km.col(model_v_[k]);
+}
+
+VectorX NumericalModule::residual(ConstVectorRef q) const {
+  Work w(model_, n(), rows_, static_cast<int>(dep_idx_.size()), static_cast<int>(nonactive_idx_.size()));
+  evaluate(w, q, false);
+  return w.phi;
+}
+
+void NumericalModule::newton(Work& w, const std::vector<int>& free_idx, const char* what) const {
+  LeastSquares& ls = (&free_idx == &dep_idx_) ? w.dep : w.nonactive;
+  const int nf = static_cast<int>(free_idx.size());
+  auto step = w.step.head(nf);
+  double res = 0.0;
+  for (int it = 0; it <= options_.max_iterations; ++it) {
+    evaluate(w, w.q, true);
+    res = w.phi.cwiseAbs().maxCoeff();
+    if (!std::isfinite(res)) break;
+    if (res <= options_.tolerance) return;
+    for (int j = 0; j < nf; ++j) ls.A.col(j) = w.K.col(free_idx[j]);
+    if (!ls.factor())
+      throw NumericalError(source_, "module '" + spec().label() + "'",
+                           std::string("singular constraint Jacobian while solving ") + what +
+                               " (the mechanism is at or near a singularity)");
+    ls.solve(w.phi, step);
+    for (int j = 0; j < nf; ++j) w.q[free_idx[j]] -= step[j];
+  }
+  std::ostringstream msg;
+  msg << "loop closure (" << what << ") did not converge: residual " << res << " after " << options_.max_iterations
+      << " Newton iterations (configuration outside the workspace?)";
+  throw NumericalError(source_, "module '" + spec().label() + "'", msg.str());
+}
+
+void NumericalModule::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const {
+  auto& w = static_cast<Work&>(*s.work);
+  w.q = s.q;  // warm start; s stays untouched if the solve fails
+  for (int j = 0; j < m(); ++j) w.q[indep_idx_[j]] = y[j];
+  newton(w, dep_idx_, "positions from independent joints");
+  // The last Newton evaluation holds K at the solution; its dependent columns are in w.dep.A.
+  LeastSquares& ls = w.dep;
+  const int nd = static_cast<int>(dep_idx_.size());
+  for (int j = 0; j < nd; ++j) ls.A.col(j) = w.K.col(dep_idx_[j]);
+  if (!ls.factor())
+    throw NumericalError(source_, "module '" + spec().label() + "'", "singular constraint Jacobian K_d at the solution");
+  for (int j = 0; j < m(); ++j) w.Ki.col(j) = w.K.col(indep_idx_[j]);
+  ls.solve(w.Ki, w.Gd);
+  s.G.setZero();
+  for (int j = 0; j < m(); ++j) s.G(indep_idx_[j], j) = 1.0;
+  for (int i = 0; i < nd; ++i) s.G.row(dep_idx_[i]) = -w.Gd.row(i);
+
+  // Bias: K q̈ = k with k = −K̇ q̇, from the constraint accelerations at q̈ = 0.
+  w.qd.noalias() = s.G * yd;
+  for (int k = 0; k < n(); ++k) w.vm[model_v_[k]] = w.qd[k];
+  int row = 0;
+  for (const Cut& c : cuts_) {
+    const Motion ap = frameJacobianTimeVariationTimesVelocity(model_, w.data, w.qm, w.vm, c.pred_frame, ReferenceFrame::WorldAligned);
+    const Motion vp = frameVelocity(model_, w.data, c.pred_frame, ReferenceFrame::WorldAligned);
+    const Motion as = frameJacobianTimeVariationTimesVelocity(model_, w.data, w.qm, w.vm, c.succ_frame, ReferenceFrame::WorldAligned);
+    const Motion vs = frameVelocity(model_, w.data, c.succ_frame, ReferenceFrame::WorldAligned);
+    const SE3 Tp = framePlacement(model_, w.data, c.pred_frame);
+    const SE3 Ts = framePlacement(model_, w.data, c.succ_frame);
+    const SE3 Tc = Ts * c.succ_T_cut;
+    const Vector3 rho = Tc.p - Ts.p, r = Tc.p - Tp.p;
+    const Vector3 vc = vs.v + vs.w.cross(rho);
+    const Vector3 acc_c = as.v + as.w.cross(rho) + vs.w.cross(vs.w.cross(rho));
+    const Vector3 rd = vc - vp.v;
+    const Vector3 x = rd - vp.w.cross(r);
+    const Vector3 p_dd = Tp.R.transpose() * (acc_c - ap.v - ap.w.cross(r) - vp.w.cross(rd) - vp.w.cross(x));
+    const Vector3 w_rel = Tp.R.transpose() * (vs.w - vp.w);
+    const Vector3 w_dd = Tp.R.transpose() * (as.w - ap.w - vp.w.cross(vs.w - vp.w));
+    const Matrix3 R_rel = Tp.R.transpose() * Tc.R;
+    const int na = static_cast<int>(c.a.size());
+    for (int j = 0; j < na; ++j) {
+      if (c.rotational[j]) {
+        // φ̈ of aᵀ R b with d/dt (R b) = ω × R b.
+        const Vector3 Rb = R_rel * c.b[j];
+        w.k[row + j] = -(w_dd.dot(Rb.cross(c.a[j])) + w_rel.dot(w_rel.cross(Rb).cross(c.a[j])));
+      } else {
+        w.k[row + j] = -c.a[j].dot(p_dd);
+      }
+    }
+    row += na;
+  }
+  ls.solve(w.k, w.gd);
+  s.g.setZero();
+  for (int i = 0; i < nd; ++i) s.g[dep_idx_[i]] = w.gd[i];
+  s.q = w.q;
+  s.y = y;
+  updateActuatorJacobian(s);
+}
+
+void NumericalModule::independentFromActuated(ConstVectorRef u, ModuleState& s) const {
+  auto& w = static_cast<Work&>(*s.work);
+  w.q = s.q;
+  for (int r = 0; r < p(); ++r) w.q[activeIndex()[r]] = u[r];
+  newton(w, nonactive_idx_, "positions from actuated joints");
+  for (int j = 0; j < m(); ++j) s.y[j] = w.q[indep_idx_[j]];
+  s.q = w.q;
+  closure(s.y, VectorX::Zero(m()), s);
+}
+
+}  // namespace spindle

@@ -1,0 +1,100 @@
+#include "spindle/submechanisms/registry.hpp"
+
+#include <map>
+#include <regex>
+
+#include "spindle/error.hpp"
+#include "spindle/submechanisms/numerical.hpp"
+#include "spindle/submechanisms/rrpr.hpp"
+#include "spindle/submechanisms/serial.hpp"
+
+namespace spindle {
+
+namespace {
+
+using Factory = SubmechanismPtr (*)(const ModuleSpec&, const std::string&);
+
+struct AnalyticalType {
+  const char* canonical;
+  std::vector<const char*> aliases;  // book and HyRoDyn spellings
+  Factory factory;                   // nullptr: known but not implemented yet
+};
+
+// The analytical library. Types of the book and of the public models are listed even where not
+// implemented, so that such a file gets "not implemented" rather than "unknown".
+const std::vector<AnalyticalType>& analyticalTypes() {
+  static const std::vector<AnalyticalType> types = {
+      {"1-RRPR", {"rrPr", "RRPR", "1-RRPR", "lambda"}, createRrprModule},
+      {"2-SPRR+1U", {"2SPRR+1U", "2-SPRR+1U"}, nullptr},
+      {"2-SPU+1U", {"2SPU+1U", "2-SPU+1U"}, nullptr},
+      {"2-SU[RRPR]+1U", {"2SURRPR+1U", "2SU[RRPR]+1U", "2-SU[RRPR]+1U", "2SPU+2RSU+1U"}, nullptr},
+      {"6-UPS", {"6UPS", "6-UPS"}, nullptr},
+      {"3-R[2-SS]", {"3RUS2", "3RUS2_ANKLE", "3-R[2-SS]", "3R2SS", "ACTIVE_ANKLE"}, nullptr},
+      {"TRANSMISSION", {"TRANSMISSION"}, nullptr},
+      {"PARALLELOGRAMCHAIN", {"PARALLELOGRAMCHAIN"}, nullptr},
+  };
+  return types;
+}
+
+const AnalyticalType* findAnalytical(const std::string& type) {
+  for (const AnalyticalType& t : analyticalTypes())
+    for (const char* a : t.aliases)
+      if (type == a) return &t;
+  return nullptr;
+}
+
+bool isSerialLabel(const std::string& type) {
+  static const std::regex serial("^[0-9]*[RP]+$");
+  // 5R_overconstrained: RH5's torso yaw, published as a single-joint module whose loop is not in
+  // the spanning tree; for the tree it is a serial joint.
+  return std::regex_match(type, serial) || type == "serial" || type == "SERIAL" || type == "5R_overconstrained";
+}
+
+}  // namespace
+
+ModuleKind classifyModuleType(const std::string& type) {
+  if (isSerialLabel(type)) return ModuleKind::Serial;
+  if (type == "3T+3R" || type == "FREEFLYER" || type == "free-flyer") return ModuleKind::FreeFlyer;
+  if (type == "NUMERICAL") return ModuleKind::Numerical;
+  if (findAnalytical(type)) return ModuleKind::Analytical;
+  return ModuleKind::Unknown;
+}
+
+std::string canonicalModuleType(const std::string& type) {
+  const AnalyticalType* t = findAnalytical(type);
+  return t ? t->canonical : type;
+}
+
+std::vector<std::string> implementedAnalyticalTypes() {
+  std::vector<std::string> out;
+  for (const AnalyticalType& t : analyticalTypes())
+    if (t.factory) out.push_back(t.canonical);
+  return out;
+}
+
+SubmechanismPtr createSubmechanism(const ModuleSpec& spec, const std::string& source, const std::string& tree_urdf) {
+  const std::string who = "module '" + spec.label() + "'";
+  switch (classifyModuleType(spec.type)) {
+    case ModuleKind::Serial:
+      return std::make_shared<SerialModule>(spec);
+    case ModuleKind::FreeFlyer:
+      return std::make_shared<FreeFlyerModule>(spec);
+    case ModuleKind::Numerical:
+      return std::make_shared<NumericalModule>(spec, source, tree_urdf);
+    case ModuleKind::Analytical: {
+      const AnalyticalType* t = findAnalytical(spec.type);
+      if (!t->factory)
+        throw ModelError(source, who,
+                         "type '" + spec.type + "' (" + t->canonical +
+                             ") is not implemented yet; use type: NUMERICAL with loop_constraints for this module");
+      return t->factory(spec, source);
+    }
+    case ModuleKind::Unknown:
+      break;
+  }
+  std::string known = "serial labels (R, RR, 3R, ...), 3T+3R, NUMERICAL";
+  for (const AnalyticalType& t : analyticalTypes()) known += std::string(", ") + t.aliases.front();
+  throw ModelError(source, who, "unknown type '" + spec.type + "' (known: " + known + ")");
+}
+
+}  // namespace spindle

@@ -1,0 +1,19 @@
+#include "spindle/submechanisms/submechanism.hpp"
+
+namespace spindle {
+
+ModuleState Submechanism::createState() const {
+  ModuleState s;
+  s.y = VectorX::Zero(nqy_);
+  s.q = VectorX::Zero(nq_);
+  s.G = MatrixX::Zero(n_, m_);
+  s.g = VectorX::Zero(n_);
+  s.Gu = MatrixX::Zero(p(), m_);
+  return s;
+}
+
+void Submechanism::updateActuatorJacobian(ModuleState& s) const {
+  for (int r = 0; r < p(); ++r) s.Gu.row(r) = s.G.row(active_index_[r]);
+}
+
+}  // namespace spindle

@@ -1,0 +1,3 @@
+motors:
+  - name: Hip1_motor
+    joint: Hip1
