@@ -157,6 +157,7 @@ HybridModel loadHybridModel(const std::string& urdf, const std::string& yml, con
       for (const std::string& y : s.independent) hm.y_names.push_back(y);
       if (!s.file_path.empty() && classifyModuleType(s.type) != ModuleKind::Serial) compareModuleGeometry(hm.tree, s, hm.warnings);
     }
+    for (const std::string& note : mod->notes()) hm.warnings.push_back(note);
     hm.modules.push_back(std::move(mod));
   }
   hm.nqy = y_off;

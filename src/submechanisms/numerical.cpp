@@ -1,6 +1,7 @@
 #include "spindle/submechanisms/numerical.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -109,7 +110,7 @@ struct NumericalModule::Work final : ModuleWorkspace {
       : data(m), q(VectorX::Zero(n)), qd(VectorX::Zero(n)), phi(VectorX::Zero(rows)), k(VectorX::Zero(rows)),
         qm(m.neutral()), vm(VectorX::Zero(m.nv)), Km(MatrixX::Zero(rows, m.nv)), K(MatrixX::Zero(rows, n)),
         Jp(6, m.nv), Js(6, m.nv), step(VectorX::Zero(std::max(n_dep, n_nonactive))),
-        Ki(MatrixX::Zero(rows, 0)), Gd(MatrixX::Zero(n_dep, 0)), gd(VectorX::Zero(n_dep)) {
+        Ki(MatrixX::Zero(rows, 0)), Gd(MatrixX::Zero(n_dep, 0)), gd(VectorX::Zero(n_dep)), u_prev(VectorX::Zero(n)) {
     dep.resize(rows, n_dep);
     nonactive.resize(rows, n_nonactive);
   }
@@ -123,6 +124,8 @@ struct NumericalModule::Work final : ModuleWorkspace {
   LeastSquares dep, nonactive;
   MatrixX Ki, Gd;
   VectorX gd;
+  VectorX u_prev;
+  double residual = 0.0;
 };
 
 NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& source, const std::string& tree_urdf,
@@ -182,12 +185,6 @@ NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& sour
     rows_ += static_cast<int>(lc.axes.size());
     cuts_.push_back(c);
   }
-  const int mobility = n() - m();
-  if (rows_ < mobility)
-    throw ModelError(source, who,
-                     std::to_string(rows_) + " constraint rows cannot fix " + std::to_string(mobility) +
-                         " dependent joints (n = " + std::to_string(n()) + ", m = " + std::to_string(m()) + ")");
-
   // The module must be assembled at q = 0 with a regular constraint Jacobian there.
   ModuleState s = createState();
   const VectorX r = residual(s.q);
@@ -196,6 +193,38 @@ NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& sour
     msg << "the module URDF is not assembled at q = 0 (constraint residual " << r.cwiseAbs().maxCoeff()
         << "); check predecessor/successor bodies";
     throw ModelError(urdf_, who, msg.str());
+  }
+
+  // Dependent joints the constraints do not fix to first order (K_d loses rank at the reference:
+  // e.g. HyPer-2's knee, whose out-of-plane cut joint only enters at second order) are held at
+  // their reference position, the minimum-norm choice of HyRoDyn's assembly; the loops still
+  // close exactly. Say so, because a genuinely under-constrained module would look the same.
+  {
+    Work w(model_, n(), rows_, static_cast<int>(dep_idx_.size()), static_cast<int>(nonactive_idx_.size()));
+    evaluate(w, s.q, true);
+    MatrixX Kd(rows_, static_cast<Eigen::Index>(dep_idx_.size()));
+    for (std::size_t j = 0; j < dep_idx_.size(); ++j) Kd.col(j) = w.K.col(dep_idx_[j]);
+    Eigen::ColPivHouseholderQR<MatrixX> qr(Kd);
+    qr.setThreshold(1e-9);
+    const int rank = static_cast<int>(qr.rank());
+    if (rank < static_cast<int>(dep_idx_.size())) {
+      std::vector<int> keep;
+      for (int j = 0; j < rank; ++j) keep.push_back(dep_idx_[qr.colsPermutation().indices()[j]]);
+      for (int j = rank; j < static_cast<int>(dep_idx_.size()); ++j) {
+        const int k = dep_idx_[qr.colsPermutation().indices()[j]];
+        locked_idx_.push_back(k);
+        notes_.push_back(who + ": joint '" + spec.spanning_tree[k] +
+                         "' is not determined by the loop constraints at the reference configuration (rank " +
+                         std::to_string(rank) + " for " + std::to_string(dep_idx_.size()) +
+                         " dependent joints); it is held at its reference position");
+      }
+      std::sort(keep.begin(), keep.end());
+      dep_idx_ = keep;
+      std::vector<int> nonactive;
+      for (int k : nonactive_idx_)
+        if (std::find(locked_idx_.begin(), locked_idx_.end(), k) == locked_idx_.end()) nonactive.push_back(k);
+      nonactive_idx_ = nonactive;
+    }
   }
 }
 
@@ -246,35 +275,61 @@ VectorX NumericalModule::residual(ConstVectorRef q) const {
   return w.phi;
 }
 
-void NumericalModule::newton(Work& w, const std::vector<int>& free_idx, const char* what) const {
+NumericalModule::Solve NumericalModule::newton(Work& w, const std::vector<int>& free_idx) const {
   LeastSquares& ls = (&free_idx == &dep_idx_) ? w.dep : w.nonactive;
   const int nf = static_cast<int>(free_idx.size());
   auto step = w.step.head(nf);
-  double res = 0.0;
   for (int it = 0; it <= options_.max_iterations; ++it) {
     evaluate(w, w.q, true);
-    res = w.phi.cwiseAbs().maxCoeff();
-    if (!std::isfinite(res)) break;
-    if (res <= options_.tolerance) return;
+    w.residual = w.phi.cwiseAbs().maxCoeff();
+    if (!std::isfinite(w.residual)) return Solve::Diverged;
+    if (w.residual <= options_.tolerance) return Solve::Converged;
     for (int j = 0; j < nf; ++j) ls.A.col(j) = w.K.col(free_idx[j]);
-    if (!ls.factor())
-      throw NumericalError(source_, "module '" + spec().label() + "'",
-                           std::string("singular constraint Jacobian while solving ") + what +
-                               " (the mechanism is at or near a singularity)");
+    if (!ls.factor()) return Solve::Singular;
     ls.solve(w.phi, step);
+    // A step this large leaves the neighbourhood of the start: treat it as a failure and let the
+    // caller take a smaller piece, rather than land in another assembly mode.
+    if (step.cwiseAbs().maxCoeff() > 0.5) return Solve::Diverged;
     for (int j = 0; j < nf; ++j) w.q[free_idx[j]] -= step[j];
   }
+  return Solve::Diverged;
+}
+
+void NumericalModule::solveAlongPath(Work& w, const VectorX& q_start, const std::vector<int>& fixed_idx,
+                                     ConstVectorRef from, ConstVectorRef to, const std::vector<int>& free_idx,
+                                     const char* what) const {
+  // Newton from the previous solution; if the step is too large for it, walk there in ever
+  // smaller pieces, each warm-started from the last (continuation keeps the assembly mode).
+  // Newton may jump to another assembly mode when the start is far away: take pieces of at most
+  // 0.1 (rad or m) in the fixed coordinates from the start, and halve them while a piece fails.
+  double span = 0.0;
+  for (std::size_t j = 0; j < fixed_idx.size(); ++j) span = std::max(span, std::abs(to[j] - from[j]));
+  const int first = std::max(1, static_cast<int>(std::ceil(span / 0.1)));
+  Solve result = Solve::Diverged;
+  for (int pieces = first; pieces <= 64 * first; pieces *= 2) {
+    w.q = q_start;
+    for (int k = 1; k <= pieces; ++k) {
+      const double t = static_cast<double>(k) / pieces;
+      for (std::size_t j = 0; j < fixed_idx.size(); ++j) w.q[fixed_idx[j]] = from[j] + t * (to[j] - from[j]);
+      result = newton(w, free_idx);
+      if (result != Solve::Converged) break;
+    }
+    if (result == Solve::Converged) return;
+  }
   std::ostringstream msg;
-  msg << "loop closure (" << what << ") did not converge: residual " << res << " after " << options_.max_iterations
-      << " Newton iterations (configuration outside the workspace?)";
+  if (result == Solve::Singular) {
+    msg << "singular constraint Jacobian while solving " << what << " (the mechanism is at or near a singularity)";
+  } else {
+    msg << "loop closure (" << what << ") did not converge: residual " << w.residual << " after "
+        << options_.max_iterations << " Newton iterations with continuation (configuration outside the workspace?)";
+  }
   throw NumericalError(source_, "module '" + spec().label() + "'", msg.str());
 }
 
 void NumericalModule::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const {
   auto& w = static_cast<Work&>(*s.work);
-  w.q = s.q;  // warm start; s stays untouched if the solve fails
-  for (int j = 0; j < m(); ++j) w.q[indep_idx_[j]] = y[j];
-  newton(w, dep_idx_, "positions from independent joints");
+  // Works on w.q only, so s stays untouched if the solve fails.
+  solveAlongPath(w, s.q, indep_idx_, s.y, y, dep_idx_, "positions from independent joints");
   // The last Newton evaluation holds K at the solution; its dependent columns are in w.dep.A.
   LeastSquares& ls = w.dep;
   const int nd = static_cast<int>(dep_idx_.size());
@@ -330,9 +385,8 @@ void NumericalModule::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& 
 
 void NumericalModule::independentFromActuated(ConstVectorRef u, ModuleState& s) const {
   auto& w = static_cast<Work&>(*s.work);
-  w.q = s.q;
-  for (int r = 0; r < p(); ++r) w.q[activeIndex()[r]] = u[r];
-  newton(w, nonactive_idx_, "positions from actuated joints");
+  for (int r = 0; r < p(); ++r) w.u_prev[r] = s.q[activeIndex()[r]];
+  solveAlongPath(w, s.q, activeIndex(), w.u_prev, u, nonactive_idx_, "positions from actuated joints");
   for (int j = 0; j < m(); ++j) s.y[j] = w.q[indep_idx_[j]];
   s.q = w.q;
   closure(s.y, VectorX::Zero(m()), s);

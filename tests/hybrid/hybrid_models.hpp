@@ -17,9 +17,8 @@ struct NamedHybrid {
 /// Every hybrid model the tests run on (loaded once).
 const std::vector<NamedHybrid>& hybridModels();
 
-/// Random independent coordinates within the joint limits of the independent joints, shrunk
-/// towards the reference configuration by `scale` (parallel modules have smaller workspaces than
-/// their joint limits suggest).
+/// Random independent coordinates: each within `scale` times the range its module reaches from the
+/// reference (moving that coordinate alone, within the joint limits).
 VectorX randomY(const HybridModel& hm, std::mt19937& rng, double scale = 0.5);
 
 }  // namespace spindle::test

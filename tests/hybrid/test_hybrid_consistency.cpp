@@ -36,7 +36,7 @@ VectorX moveY(const HybridModel& hm, const VectorX& y, const VectorX& yd, double
   return out;
 }
 
-VectorX fd(const std::function<VectorX(double)>& f, double h = 1e-5) {
+VectorX fd(const std::function<VectorX(double)>& f, double h = 1e-4) {
   return (-f(2 * h) + 8.0 * f(h) - 8.0 * f(-h) + f(-2 * h)) / (12.0 * h);
 }
 
@@ -59,9 +59,10 @@ TEST_P(Hybrid, SizesAndNames) {
 
 TEST_P(Hybrid, LoopClosureJacobianAndBiasMatchFiniteDifferences) {
   const HybridModel& hm = nh().model;
-  HybridData hd(hm), probe(hm);
   std::mt19937 rng(31);
   for (int trial = 0; trial < 5; ++trial) {
+    // Fresh data: both closures start from the reference, so they follow the same assembly mode.
+    HybridData hd(hm), probe(hm);
     const VectorX y = randomY(hm, rng);
     const VectorX yd = randomVector(hm.m, rng);
     const VectorX zero = VectorX::Zero(hm.m);
@@ -169,13 +170,13 @@ TEST_P(Hybrid, JacobiansInIndependentAndActuationSpace) {
 
 TEST_P(Hybrid, ForwardSystemStateInvertsSystemState) {
   const HybridModel& hm = nh().model;
-  HybridData hd(hm), fwd(hm);
   std::mt19937 rng(37);
   for (int trial = 0; trial < 5; ++trial) {
+    HybridData hd(hm), fwd(hm);
     const VectorX y = randomY(hm, rng);
     const VectorX yd = randomVector(hm.m, rng), ydd = randomVector(hm.m, rng);
     systemState(hm, hd, y, yd, ydd);
-    fwd.y = hm.neutralY();  // start from the reference: the branch must still be the physical one
+    // fwd starts from the reference: the forward map must find the same (physical) branch.
     // Free-flyer coordinates are not actuated: give the forward map the true base state.
     for (int i = 0; i < hm.moduleCount(); ++i)
       if (hm.modules[i]->p() == 0) {

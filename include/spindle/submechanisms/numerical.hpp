@@ -51,6 +51,7 @@ class NumericalModule final : public Submechanism {
   /// The module's own tree model (from its URDF).
   const Model& model() const { return model_; }
   int constraintRows() const { return rows_; }
+  std::vector<std::string> notes() const override { return notes_; }
 
   /// One cut joint, resolved against the module model.
   struct Cut {
@@ -66,7 +67,10 @@ class NumericalModule final : public Submechanism {
  private:
   struct Work;
   void evaluate(Work& w, const VectorX& q, bool with_jacobian) const;
-  void newton(Work& w, const std::vector<int>& free_idx, const char* what) const;
+  enum class Solve { Converged, Diverged, Singular };
+  Solve newton(Work& w, const std::vector<int>& free_idx) const;
+  void solveAlongPath(Work& w, const VectorX& q_start, const std::vector<int>& fixed_idx, ConstVectorRef from,
+                      ConstVectorRef to, const std::vector<int>& free_idx, const char* what) const;
 
   Model model_;
   std::string source_, urdf_;
@@ -76,6 +80,8 @@ class NumericalModule final : public Submechanism {
   std::vector<int> indep_idx_, dep_idx_;   ///< module joint indices of y and of the rest
   std::vector<int> nonactive_idx_;         ///< joints solved for when u is given
   std::vector<int> model_q_, model_v_;     ///< coordinates of the module's joints in model_
+  std::vector<int> locked_idx_;            ///< dependent joints held at their reference
+  std::vector<std::string> notes_;
 };
 
 }  // namespace spindle

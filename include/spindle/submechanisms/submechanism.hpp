@@ -55,6 +55,9 @@ class Submechanism {
   /// Canonical type name (e.g. "1-RRPR", "2-SPRR+1U", "NUMERICAL", "serial", "free-flyer").
   virtual std::string typeName() const = 0;
 
+  /// Remarks about how the module was built (for HybridModel::warnings).
+  virtual std::vector<std::string> notes() const { return {}; }
+
   /// Indices into the module's velocity coordinates of the actuated joints (rows of Q).
   const std::vector<int>& activeIndex() const { return active_index_; }
 
