@@ -22,13 +22,14 @@ std::string baseName(const std::string& path) { return std::filesystem::path(pat
 // Module joints (as listed) of a loaded module URDF against the spanning tree: both must place
 // every module link the same way relative to the module's base link, or the module's closure is
 // computed on a different mechanism than the one the dynamics sees.
-void compareModuleGeometry(const Model& tree, const ModuleSpec& spec, std::vector<std::string>& warnings) {
-  if (spec.file_path.empty() || spec.spanning_tree.empty()) return;
+// Returns false if the module URDF places a module joint differently (warnings say how).
+bool compareModuleGeometry(const Model& tree, const ModuleSpec& spec, std::vector<std::string>& warnings) {
+  if (spec.file_path.empty() || spec.spanning_tree.empty()) return true;
   Model mod;
   try {
     mod = loadUrdf(spec.file_path);
   } catch (const Error&) {
-    return;  // the module itself reports problems with its URDF
+    return true;  // the module itself reports problems with its URDF
   }
   const int first = tree.jointIndex(spec.spanning_tree.front());
   const std::string& base_link = tree.body_name[tree.parent[first]];
@@ -38,8 +39,9 @@ void compareModuleGeometry(const Model& tree, const ModuleSpec& spec, std::vecto
   if (!base_mod || !base_tree) {
     warnings.push_back(who + ": base link '" + base_link + "' is not in " + baseName(spec.file_path) +
                        "; module geometry not compared with the spanning tree");
-    return;
+    return true;
   }
+  bool same = true;
   Data dt(tree), dm(mod);
   forwardKinematics(tree, dt, tree.neutral());
   forwardKinematics(mod, dm, mod.neutral());
@@ -52,6 +54,7 @@ void compareModuleGeometry(const Model& tree, const ModuleSpec& spec, std::vecto
       if (mod.joint_name[i] == j) bm = i;
     if (bm < 0) {
       warnings.push_back(who + ": joint '" + j + "' is not in " + baseName(spec.file_path));
+      same = false;
       continue;
     }
     const SE3 a = Tt0 * dt.oMi[bt], b = Tm0 * dm.oMi[bm];
@@ -62,8 +65,10 @@ void compareModuleGeometry(const Model& tree, const ModuleSpec& spec, std::vecto
       msg << who << ": joint '" << j << "' differs between " << baseName(spec.file_path) << " and the spanning tree "
           << "(position by " << dp << " m, axis by " << dax << ")";
       warnings.push_back(msg.str());
+      same = false;
     }
   }
+  return same;
 }
 
 }  // namespace
@@ -131,8 +136,20 @@ HybridModel loadHybridModel(const std::string& urdf, const std::string& yml, con
   for (std::size_t k = 0; k < file.modules.size(); ++k) {
     const ModuleSpec& s = file.modules[k];
     SubmechanismPtr mod;
-    if (classifyModuleType(s.type) == ModuleKind::FreeFlyer && !add_free_flyer) {
+    const ModuleKind kind = classifyModuleType(s.type);
+    if (kind == ModuleKind::FreeFlyer && !add_free_flyer) {
       mod = std::make_shared<SerialModule>(s);
+    } else if ((kind == ModuleKind::Numerical || kind == ModuleKind::Analytical) && !s.file_path.empty() &&
+               !compareModuleGeometry(hm.tree, s, hm.warnings)) {
+      if (options.module_urdf_as_given) {
+        mod = createSubmechanism(s, yml, urdf);
+      } else {
+        hm.warnings.push_back("module '" + s.label() + "': built on the spanning tree's geometry instead of " +
+                              baseName(s.file_path));
+        ModuleSpec on_tree = s;
+        on_tree.file_path.clear();
+        mod = createSubmechanism(on_tree, yml, urdf);
+      }
     } else {
       mod = createSubmechanism(s, yml, urdf);
     }
@@ -155,7 +172,6 @@ HybridModel loadHybridModel(const std::string& urdf, const std::string& yml, con
       }
     } else {
       for (const std::string& y : s.independent) hm.y_names.push_back(y);
-      if (!s.file_path.empty() && classifyModuleType(s.type) != ModuleKind::Serial) compareModuleGeometry(hm.tree, s, hm.warnings);
     }
     for (const std::string& note : mod->notes()) hm.warnings.push_back(note);
     hm.modules.push_back(std::move(mod));

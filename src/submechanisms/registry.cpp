@@ -87,6 +87,12 @@ SubmechanismPtr createSubmechanism(const ModuleSpec& spec, const std::string& so
         throw ModelError(source, who,
                          "type '" + spec.type + "' (" + t->canonical +
                              ") is not implemented yet; use type: NUMERICAL with loop_constraints for this module");
+      if (spec.file_path.empty() && !tree_urdf.empty()) {
+        // No module URDF: read the mechanism's parameters from the spanning tree itself.
+        ModuleSpec on_tree = spec;
+        on_tree.file_path = tree_urdf;
+        return t->factory(on_tree, source);
+      }
       return t->factory(spec, source);
     }
     case ModuleKind::Unknown:

@@ -91,9 +91,9 @@ RrprModule::RrprModule(const ModuleSpec& spec, const std::string& source_file)
   const std::string& passive_name = spec.spanning_tree[i_passive_];
   const std::string& act_name = spec.spanning_tree[i_act_];
 
-  UrdfOptions uo;
-  uo.joint_order = spec.spanning_tree;
-  const Model model = loadUrdf(file, uo);
+  // The file is the module URDF or a spanning tree containing the module: joints are found by
+  // name and placed relative to their common parent, so either works.
+  const Model model = loadUrdf(file);
   const int bc = model.jointIndex(crank_name), bp = model.jointIndex(passive_name), ba = model.jointIndex(act_name);
   const auto fail = [&](const std::string& reason) { throw ModelError(file, who, reason); };
   if (model.joint_type[bc] != JointType::Revolute) fail("the independent joint '" + crank_name + "' must be revolute");
@@ -118,6 +118,10 @@ RrprModule::RrprModule(const ModuleSpec& spec, const std::string& source_file)
   const double skew_angle = std::asin(std::min(1.0, std::abs(e3.dot(a_B))));
   if (skew_angle > kAxisTolerance)
     fail("the axis of '" + act_name + "' is not normal to the revolute axes (" + str(skew_angle) + " rad off)");
+
+  if (std::max(tilt, skew_angle) > 1e-12)
+    notes_.push_back(who + ": axes parallel to " + str(tilt) + " rad and the actuator axis normal to " + str(skew_angle) +
+                     " rad; the loop is closed in the plane normal to '" + passive_name + "'");
 
   PlaneBasis X;
   const Vector3 BP = P0 - B;
@@ -164,6 +168,11 @@ ModuleState RrprModule::createState() const {
 
 void RrprModule::throwOutside(const std::string& what) const {
   throw NumericalError(source_.empty() ? spec().file_path : source_, moduleLabel(spec()), what);
+}
+
+// Messages are composed only on the error paths: the callers run inside allocation-free loops.
+void RrprModule::throwForActuator(double u, const char* why) const {
+  throwOutside("actuator value u = " + (std::isfinite(u) ? str(u) + " m" : str(u)) + why);
 }
 
 void RrprModule::closeAt(double theta, double theta_dot, ModuleState& s) const {
@@ -239,7 +248,8 @@ RrprModule::Reach RrprModule::crankAngles(double u, std::array<double, 2>& theta
       if (slope == 0.0) break;
       const double dt = (p.squaredNorm() - R2) / slope;
       t -= dt;
-      done = std::abs(dt) <= 1e-15 * (1.0 + std::abs(t));
+      // Newton converges quadratically: after a step of 1e-9 rad the error is at round-off.
+      done = std::abs(dt) <= 1e-9;
     }
     converged = converged && done;
     out[k] = wrapAngle(t);
@@ -261,20 +271,19 @@ void RrprModule::independentFromActuated(ConstVectorRef u, ModuleState& s) const
   const double d = u[0];
   std::array<double, 2> theta{};
   double sin_alpha = 0.0;
-  const std::string value = "actuator value u = " + (std::isfinite(d) ? str(d) + " m" : str(d));
   switch (crankAngles(d, theta, sin_alpha)) {
     case Reach::Inside:
       break;
     case Reach::NotFinite:
-      throwOutside(value + " is not finite");
+      throwForActuator(d, " is not finite");
     case Reach::ThroughPivot:
-      throwOutside(value + " is outside the workspace: it would move the cut point through the passive pivot");
+      throwForActuator(d, " is outside the workspace: it would move the cut point through the passive pivot");
     case Reach::BeyondTriangle:
-      throwOutside(value + " is outside the workspace: the crank cannot reach that actuator length");
+      throwForActuator(d, " is outside the workspace: the crank cannot reach that actuator length");
   }
   if (sin_alpha < kFoldTolerance)
-    throwOutside(value + " gives the collinear (singular) configuration: both assembly modes meet and u does "
-                         "not determine the crank");
+    throwForActuator(d, " gives the collinear (singular) configuration: both assembly modes meet and u does not "
+                        "determine the crank");
   // The assembly mode continuous with the previous solution: the nearer of the two, unwrapped
   // around it so that y does not jump by 2π.
   const double prev = std::isfinite(s.y[0]) ? s.y[0] : 0.0;

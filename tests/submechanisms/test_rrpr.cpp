@@ -276,6 +276,30 @@ TEST(Rrpr, ReferenceStateIsTheUrdfAtZero) {
     const std::vector<VectorX> modes = rr->solutions(vec1(0.0));
     ASSERT_EQ(modes.size(), 2u);
     EXPECT_LT(std::abs(modes[0][0]), 1e-12);  // the reference mode first
+    // RH5's URDFs round their angles (axes ~2e-5 rad from parallel); the RH5v2 elbows are exact.
+    EXPECT_EQ(rr->notes().empty(), pm.file.find("rh5v2") != std::string::npos);
+  }
+}
+
+// HyRoDyn's values for the RH5 leg at Hip3 = 0.1, Knee = 0.2 (notes §1.4.7(a), printed to six
+// digits). The Hip3 value is the left leg's; LRHip3.urdf has the same geometry as the left hip
+// except for the crank axis that LLHip3.urdf gets wrong (see below), and reproduces it to every
+// printed digit. The knee value is 1.6e-6 m off on every published knee URDF (the NUMERICAL model
+// agrees with ours to 1e-13 there), so it must come from a slightly different knee geometry.
+TEST(Rrpr, HyRoDynReferenceValues) {
+  struct Case {
+    PublishedModule pm;
+    double y, passive, actuator, tol_passive, tol_actuator;
+  };
+  const std::vector<Case> cases = {{publishedModules()[0], 0.2, -0.0393719, 0.0129114, 3e-6, 3e-6},
+                                   {publishedModules()[2], 0.1, 0.120279, -0.00973191, 1e-6, 1e-8}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.pm.file);
+    const auto rr = makeRrpr(lambdaSpec(test::modelPath(c.pm.file), c.pm.crank, c.pm.passive, c.pm.actuator));
+    ModuleState s = rr->createState();
+    rr->closure(vec1(c.y), vec1(0.0), s);
+    EXPECT_NEAR(s.q[rr->passiveIndex()], c.passive, c.tol_passive);
+    EXPECT_NEAR(s.q[rr->actuatorIndex()], c.actuator, c.tol_actuator);
   }
 }
 

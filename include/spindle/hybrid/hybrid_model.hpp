@@ -44,6 +44,11 @@ struct HybridModel {
 /// Options of the hybrid loader.
 struct HybridOptions {
   bool strict = false;  ///< warnings (implausible inertias, module/tree mismatch) become errors
+  /// Where parallel modules read their geometry. The book (and HyRoDyn) read each module's own URDF
+  /// (`file_path`); if that file disagrees with the spanning tree, the closure is computed on a
+  /// different mechanism than the dynamics. By default such a module is built on the spanning tree
+  /// instead, with a warning; `module_urdf_as_given` keeps the module URDF (HyRoDyn's behaviour).
+  bool module_urdf_as_given = false;
 };
 
 /// Builds a hybrid model from a spanning-tree URDF and a submechanism file. Checks that every

@@ -56,9 +56,12 @@ class RrprModule final : public Submechanism {
   void independentFromActuated(ConstVectorRef u, ModuleState& s) const override;
 
   /// All crank angles y (size 1 each) that give the actuator value u: both assembly modes, the
-  /// one of the reference configuration first, angles in (−π, π]. Empty if u is outside the
+  /// one of the reference configuration first, angles in [−π, π]. Empty if u is outside the
   /// workspace; the two entries coincide at the collinear (singular) configuration.
   std::vector<VectorX> solutions(ConstVectorRef u) const;
+
+  /// Set when the URDF's axes are parallel (normal) only to within its rounding.
+  std::vector<std::string> notes() const override { return notes_; }
 
   const PlanarGeometry& geometry() const { return geo_; }
   /// Module coordinates (indices into q) of the crank, the passive revolute and the actuator.
@@ -74,11 +77,13 @@ class RrprModule final : public Submechanism {
   /// Writes γ(θ), G and g = Ġ θ̇ into s; throws (leaving s untouched) if the triangle collapses.
   void closeAt(double theta, double theta_dot, ModuleState& s) const;
   [[noreturn]] void throwOutside(const std::string& what) const;
+  [[noreturn]] void throwForActuator(double u, const char* why) const;
 
   std::string source_;
   PlanarGeometry geo_;
   int i_crank_ = 0, i_passive_ = 1, i_act_ = 2;
   double ref_branch_ = 1.0;  ///< sign of ±α in θ = ψ ± α that holds the reference configuration
+  std::vector<std::string> notes_;
 };
 
 /// Factory of the registry's "1-RRPR" row.
