@@ -14,13 +14,14 @@ Matrix3 Inertia::inertiaCom() const {
 }
 
 Inertia Inertia::transformedBy(const SE3& T) const {
-  // With h' = R h + m p: I'_o = R I_o Rᵀ − ([Rh][p] + [p][Rh] + m [p]²); no division by m, so
-  // massless bodies stay exact.
+  // With h' = R h + m p: I'_o = R I_o Rᵀ − ([Rh][p] + [p][Rh] + m [p]²), expanded with
+  // [a][b] = b aᵀ − (a·b) 1; no division by m, so massless bodies stay exact.
   const Vector3 Rh = T.R * h_;
-  const Matrix3 P = skew(T.p);
-  const Matrix3 RH = skew(Rh);
-  Matrix3 I = T.R * I_ * T.R.transpose() - (RH * P + P * RH + m_ * P * P);
-  return {m_, Rh + m_ * T.p, I};
+  const Vector3& p = T.p;
+  Matrix3 I = T.R * I_ * T.R.transpose();
+  I.noalias() -= p * Rh.transpose() + Rh * p.transpose() + m_ * (p * p.transpose());
+  I.diagonal().array() += 2.0 * Rh.dot(p) + m_ * p.squaredNorm();
+  return {m_, Rh + m_ * p, I};
 }
 
 Matrix6 Inertia::matrix() const {
