@@ -5,21 +5,28 @@
 #include "spindle/algorithms/center_of_mass.hpp"
 #include "spindle/algorithms/crba.hpp"
 #include "spindle/algorithms/jacobian.hpp"
+#include "small_inverse.hpp"
 #include "spindle/error.hpp"
 
 namespace spindle {
 
 namespace {
 
-// Factorizes G_u,i of every actuated module and rejects actuation singularities. Redundantly
-// actuated modules (p > m) are solved in the least-squares sense where they are used.
+// G_u,i⁻¹ (or, for redundant actuation p > m, the pseudo-inverse (G_uᵀG_u)⁻¹G_uᵀ) of every
+// actuated module into hd.Gu_solve, rejecting actuation singularities.
 void factorActuatorJacobians(const HybridModel& hm, HybridData& hd) {
   for (int i = 0; i < hm.moduleCount(); ++i) {
     const Submechanism& mod = *hm.modules[i];
-    if (mod.p() == 0 || mod.p() != mod.m()) continue;
+    if (mod.p() == 0) continue;
     const MatrixX& Gu = hd.modules[i].Gu;
-    hd.Gu_lu[i].compute(Gu);
-    const double rc = hd.Gu_lu[i].rcond();
+    double rc;
+    if (mod.p() == mod.m()) {
+      rc = detail::invertSmall(Gu, hd.Gu_solve[i], hd.Gu_work[i]);
+    } else {
+      hd.Gu_normal[i].noalias() = Gu.transpose() * Gu;
+      rc = detail::invertSmall(hd.Gu_normal[i], hd.Gu_normal_inv[i], hd.Gu_work[i]);
+      hd.Gu_solve[i].noalias() = hd.Gu_normal_inv[i] * Gu.transpose();
+    }
     if (!(rc > 1e-12))
       throw NumericalError(hm.submechanism_file, "module '" + mod.spec().label() + "'",
                            "actuator Jacobian G_u is singular (reciprocal condition " + std::to_string(rc) +
@@ -27,46 +34,29 @@ void factorActuatorJacobians(const HybridModel& hm, HybridData& hd) {
   }
 }
 
-// τ_u,i from τ_y,i: G_u,iᵀ τ_u,i = τ_y,i.
+// τ_u,i = G_u,i⁻ᵀ τ_y,i; for redundant actuation the minimum-norm forces G_u (G_uᵀG_u)⁻¹ τ_y
+// (the pseudo-inverse of the book's footnote to eq. 7.39).
 void actuatorForces(const HybridModel& hm, HybridData& hd) {
   for (int i = 0; i < hm.moduleCount(); ++i) {
     const Submechanism& mod = *hm.modules[i];
     if (mod.p() == 0) continue;
-    auto tu = hd.tau_u.segment(hm.u_offset[i], mod.p());
-    const auto ty = hd.tau_y.segment(hm.yd_offset[i], mod.m());
-    if (mod.p() == mod.m()) {
-      tu = hd.Gu_lu[i].transpose().solve(ty);
-    } else {
-      // Redundant actuation: the minimum-norm actuator forces, τ_u = G_u (G_uᵀ G_u)⁻¹ τ_y
-      // (the pseudo-inverse of the book's footnote to eq. 7.39).
-      const MatrixX& Gu = hd.modules[i].Gu;
-      tu = Gu * (Gu.transpose() * Gu).ldlt().solve(ty);
-    }
+    hd.tau_u.segment(hm.u_offset[i], mod.p()).noalias() =
+        hd.Gu_solve[i].transpose() * hd.tau_y.segment(hm.yd_offset[i], mod.m());
   }
 }
 
-// X ← X G_u,i⁻¹ for a block X with m_i columns (rows of X are row vectors in ẏ_i-space):
-// Xᵀ ← G_u,i⁻ᵀ Xᵀ, through the preallocated workspaces.
+// X ← X G_u,i⁻¹ for a block X with m_i columns, through the preallocated workspace.
 template <typename Block>
 void rightSolveGu(HybridData& hd, int i, int mi, Block&& X) {
-  const int r = static_cast<int>(X.rows());
-  auto a = hd.W1.topLeftCorner(mi, r);
-  auto b = hd.W2.topLeftCorner(mi, r);
-  a = X.transpose();
-  b = hd.Gu_lu[i].transpose().solve(a);
-  X = b.transpose();
+  auto b = hd.W1.topLeftCorner(X.rows(), mi);
+  b.noalias() = X * hd.Gu_solve[i];
+  X = b;
 }
 
-// ẏ_i = G_u,i⁻¹ x for an actuated module (x has p entries).
+// ẏ_i = G_u,i⁻¹ x for an actuated module (x has p entries; least squares if p > m).
 template <typename X, typename Y>
-void solveActuated(const HybridModel& hm, HybridData& hd, int i, const X& x, Y&& out) {
-  const Submechanism& mod = *hm.modules[i];
-  if (mod.p() == mod.m()) {
-    out = hd.Gu_lu[i].solve(x);
-  } else {
-    const MatrixX& Gu = hd.modules[i].Gu;
-    out = Gu.colPivHouseholderQr().solve(x);
-  }
+void solveActuated(HybridData& hd, int i, const X& x, Y&& out) {
+  out.noalias() = hd.Gu_solve[i] * x;
 }
 
 void closeLoops(const HybridModel& hm, HybridData& hd, ConstVectorRef y, ConstVectorRef yd) {
@@ -171,16 +161,16 @@ void forwardSystemState(const HybridModel& hm, HybridData& hd, ConstVectorRef u,
   for (int i = 0; i < hm.moduleCount(); ++i) {
     const Submechanism& mod = *hm.modules[i];
     if (mod.p() == 0) continue;
-    solveActuated(hm, hd, i, ud.segment(hm.u_offset[i], mod.p()), hd.yd.segment(hm.yd_offset[i], mod.m()));
+    solveActuated(hd, i, ud.segment(hm.u_offset[i], mod.p()), hd.yd.segment(hm.yd_offset[i], mod.m()));
   }
   // g depends on ẏ: close once more with the velocities, then ÿ = G_u⁻¹ (ü − Q g).
   closeLoops(hm, hd, hd.y, hd.yd);
   for (int i = 0; i < hm.moduleCount(); ++i) {
     const Submechanism& mod = *hm.modules[i];
     if (mod.p() == 0) continue;
-    auto r = hd.rhs.head(mod.p());
+    auto r = hd.tmp_p.head(mod.p());
     for (int k = 0; k < mod.p(); ++k) r[k] = udd[hm.u_offset[i] + k] - hd.modules[i].g[mod.activeIndex()[k]];
-    solveActuated(hm, hd, i, r, hd.ydd.segment(hm.yd_offset[i], mod.m()));
+    solveActuated(hd, i, r, hd.ydd.segment(hm.yd_offset[i], mod.m()));
   }
   hd.rhs = hd.ydd;
   propagate(hm, hd, hd.rhs);
@@ -251,7 +241,7 @@ const MatrixX& actuationMassMatrix(const HybridModel& hm, HybridData& hd, ConstV
     if (mod.p() == 0) continue;
     auto rows = hd.Hu.middleRows(hm.yd_offset[i], mod.m());
     auto b = hd.W2.topLeftCorner(mod.m(), hd.Hu.cols());
-    b = hd.Gu_lu[i].transpose().solve(rows);
+    b.noalias() = hd.Gu_solve[i].transpose() * rows;
     rows = b;
   }
   return hd.Hu;

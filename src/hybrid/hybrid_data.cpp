@@ -25,12 +25,17 @@ HybridData::HybridData(const HybridModel& model)
       Hy_llt(model.m),
       rhs(VectorX::Zero(model.m)),
       tmp_n(VectorX::Zero(model.n())),
-      W1(MatrixX::Zero(model.m, std::max(model.m, 6))),
-      W2(MatrixX::Zero(model.m, std::max(model.m, 6))) {
+      tmp_p(VectorX::Zero(model.p)),
+      W1(MatrixX::Zero(std::max(model.m, 6), model.m)),
+      W2(MatrixX::Zero(std::max(model.m, 6), model.m)) {
   modules.reserve(model.modules.size());
   for (const SubmechanismPtr& mod : model.modules) {
     modules.push_back(mod->createState());
-    Gu_lu.emplace_back(mod->p());
+    const int sq = mod->p() == mod->m() ? mod->p() : mod->m();
+    Gu_solve.push_back(MatrixX::Zero(mod->m(), mod->p()));
+    Gu_work.push_back(MatrixX::Zero(sq, sq));
+    Gu_normal.push_back(MatrixX::Zero(mod->m(), mod->m()));
+    Gu_normal_inv.push_back(MatrixX::Zero(mod->m(), mod->m()));
   }
 }
 

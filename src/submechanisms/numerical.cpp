@@ -389,7 +389,8 @@ void NumericalModule::independentFromActuated(ConstVectorRef u, ModuleState& s) 
   solveAlongPath(w, s.q, activeIndex(), w.u_prev, u, nonactive_idx_, "positions from actuated joints");
   for (int j = 0; j < m(); ++j) s.y[j] = w.q[indep_idx_[j]];
   s.q = w.q;
-  closure(s.y, VectorX::Zero(m()), s);
+  s.yd.setZero();
+  closure(s.y, s.yd, s);
 }
 
 }  // namespace spindle

@@ -58,7 +58,8 @@ void SerialModule::independentFromActuated(ConstVectorRef u, ModuleState& s) con
     for (int j = 0; j < m(); ++j)
       if (q_of_y_[j] == qi) s.y[j] = u[r];
   }
-  closure(s.y, VectorX::Zero(m()), s);
+  s.yd.setZero();
+  closure(s.y, s.yd, s);
 }
 
 FreeFlyerModule::FreeFlyerModule(const ModuleSpec& spec) : Submechanism(spec, 7, 6, 7, 6, 0, {}) {

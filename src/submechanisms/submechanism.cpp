@@ -5,6 +5,7 @@ namespace spindle {
 ModuleState Submechanism::createState() const {
   ModuleState s;
   s.y = VectorX::Zero(nqy_);
+  s.yd = VectorX::Zero(m_);
   s.q = VectorX::Zero(nq_);
   s.G = MatrixX::Zero(n_, m_);
   s.g = VectorX::Zero(n_);

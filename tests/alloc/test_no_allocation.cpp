@@ -23,6 +23,8 @@
 #include "spindle/algorithms/jacobian.hpp"
 #include "spindle/algorithms/kinematics.hpp"
 #include "spindle/algorithms/rnea.hpp"
+#include "hybrid_models.hpp"
+#include "spindle/hybrid/algorithms.hpp"
 #include "test_models.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -302,6 +304,33 @@ TEST(NoAllocation, JacobiansAndEnergy) {
     expectNoAllocation(name, "kineticEnergy", [&] { energy = kineticEnergy(model, d, fx.q, fx.v); });
     expectNoAllocation(name, "potentialEnergy", [&] { energy = potentialEnergy(model, d, fx.q); });
     (void)energy;
+  }
+}
+
+TEST(NoAllocation, HybridAlgorithms) {
+  for (const auto& [name, hm, scale] : test::hybridModels()) {
+    HybridData hd(hm);
+    std::mt19937 rng(8);
+    const VectorX y = test::randomY(hm, rng, scale);
+    const VectorX yd = test::randomVector(hm.m, rng), ydd = test::randomVector(hm.m, rng);
+    const VectorX tau_u = test::randomVector(hm.p, rng), tau_y = test::randomVector(hm.m, rng);
+    systemState(hm, hd, y, yd, ydd);
+    const VectorX u = hd.u, ud = hd.ud, udd = hd.udd;
+    Matrix6X Jy(6, hm.m);
+    ExternalForces f_ext(hm.tree.nbodies, Force(Vector3(0.1, 0.2, 0.3), Vector3(1.0, -2.0, 3.0)));
+    const int frame = static_cast<int>(hm.tree.frames.size()) - 1;
+    expectNoAllocation(name, "systemState", [&] { systemState(hm, hd, y, yd, ydd); });
+    expectNoAllocation(name, "inverseDynamics", [&] { inverseDynamics(hm, hd, y, yd, ydd, &f_ext); });
+    expectNoAllocation(name, "forwardDynamicsIndependent", [&] { forwardDynamicsIndependent(hm, hd, y, yd, tau_y); });
+    expectNoAllocation(name, "independentMassMatrix", [&] { independentMassMatrix(hm, hd, y); });
+    expectNoAllocation(name, "frameJacobianIndependent",
+                       [&] { frameJacobianIndependent(hm, hd, frame, ReferenceFrame::WorldAligned, Jy); });
+    expectNoAllocation(name, "inverseStatics", [&] { inverseStatics(hm, hd, y); });
+    expectNoAllocation(name, "forwardDynamics", [&] { forwardDynamics(hm, hd, y, yd, tau_u); });
+    expectNoAllocation(name, "forwardSystemState", [&] { forwardSystemState(hm, hd, u, ud, udd); });
+    expectNoAllocation(name, "actuationMassMatrix", [&] { actuationMassMatrix(hm, hd, y); });
+    expectNoAllocation(name, "frameJacobianActuation",
+                       [&] { frameJacobianActuation(hm, hd, frame, ReferenceFrame::WorldAligned, Jy); });
   }
 }
 

@@ -63,7 +63,7 @@ TEST_P(Hybrid, LoopClosureJacobianAndBiasMatchFiniteDifferences) {
   for (int trial = 0; trial < 5; ++trial) {
     // Fresh data: both closures start from the reference, so they follow the same assembly mode.
     HybridData hd(hm), probe(hm);
-    const VectorX y = randomY(hm, rng);
+    const VectorX y = randomY(hm, rng, nh().scale);
     const VectorX yd = randomVector(hm.m, rng);
     const VectorX zero = VectorX::Zero(hm.m);
     systemState(hm, hd, y, yd, zero);
@@ -86,7 +86,7 @@ TEST_P(Hybrid, InverseThenForwardDynamicsReturnsTheAcceleration) {
   HybridData hd(hm);
   std::mt19937 rng(32);
   for (int trial = 0; trial < 10; ++trial) {
-    const VectorX y = randomY(hm, rng);
+    const VectorX y = randomY(hm, rng, nh().scale);
     const VectorX yd = randomVector(hm.m, rng), ydd = randomVector(hm.m, rng);
     inverseDynamics(hm, hd, y, yd, ydd);
     const VectorX tau_u = hd.tau_u, tau_y = hd.tau_y;
@@ -104,7 +104,7 @@ TEST_P(Hybrid, PowerBalanceAcrossCoordinateSets) {
   HybridData hd(hm);
   std::mt19937 rng(33);
   for (int trial = 0; trial < 10; ++trial) {
-    const VectorX y = randomY(hm, rng);
+    const VectorX y = randomY(hm, rng, nh().scale);
     inverseDynamics(hm, hd, y, randomVector(hm.m, rng), randomVector(hm.m, rng));
     const double p_tree = hd.tau.dot(hd.qd), p_y = hd.tau_y.dot(hd.yd), p_u = hd.tau_u.dot(hd.ud);
     const double scale = std::max(1.0, std::abs(p_tree));
@@ -117,7 +117,7 @@ TEST_P(Hybrid, IndependentMassMatrixFromKineticEnergyAndInverseDynamics) {
   const HybridModel& hm = nh().model;
   HybridData hd(hm), id(hm);
   std::mt19937 rng(34);
-  const VectorX y = randomY(hm, rng);
+  const VectorX y = randomY(hm, rng, nh().scale);
   const MatrixX Hy = independentMassMatrix(hm, hd, y);
   EXPECT_LT(relErr(Hy, Hy.transpose()), 1e-13);
   // ½ ẏᵀ H_y ẏ is the kinetic energy of the tree moving with q̇ = G ẏ.
@@ -134,15 +134,29 @@ TEST_P(Hybrid, IndependentMassMatrixFromKineticEnergyAndInverseDynamics) {
   }
 }
 
+namespace {
+// The actuation-space velocity (base twist of a free flyer, u̇ of the actuated modules), in y order.
+VectorX actuationVelocity(const HybridModel& hm, const HybridData& hd) {
+  VectorX w(hm.m);
+  for (int i = 0; i < hm.moduleCount(); ++i) {
+    const Submechanism& mod = *hm.modules[i];
+    if (mod.p() == 0)
+      w.segment(hm.yd_offset[i], mod.m()) = hd.yd.segment(hm.yd_offset[i], mod.m());
+    else
+      w.segment(hm.yd_offset[i], mod.m()) = hd.ud.segment(hm.u_offset[i], mod.p());
+  }
+  return w;
+}
+}  // namespace
+
 TEST_P(Hybrid, ActuationMassMatrixGivesTheKineticEnergyInActuatorRates) {
   const HybridModel& hm = nh().model;
-  if (hm.p != hm.m) GTEST_SKIP() << "actuation-space inertia needs a square G_u (free flyer or redundant)";
   HybridData hd(hm);
   std::mt19937 rng(35);
-  const VectorX y = randomY(hm, rng);
+  const VectorX y = randomY(hm, rng, nh().scale);
   const VectorX yd = randomVector(hm.m, rng), zero = VectorX::Zero(hm.m);
   systemState(hm, hd, y, yd, zero);
-  const VectorX ud = hd.ud;
+  const VectorX ud = actuationVelocity(hm, hd);
   const double T = kineticEnergy(hm.tree, hd.tree, hd.q, hd.qd);
   const MatrixX Hu = actuationMassMatrix(hm, hd, y);
   EXPECT_NEAR(0.5 * ud.dot(Hu * ud), T, 1e-10 * std::max(1.0, T)) << nh().name;
@@ -152,20 +166,18 @@ TEST_P(Hybrid, JacobiansInIndependentAndActuationSpace) {
   const HybridModel& hm = nh().model;
   HybridData hd(hm);
   std::mt19937 rng(36);
-  const VectorX y = randomY(hm, rng);
+  const VectorX y = randomY(hm, rng, nh().scale);
   const VectorX yd = randomVector(hm.m, rng), zero = VectorX::Zero(hm.m);
   systemState(hm, hd, y, yd, zero);
-  const VectorX ud = hd.ud;
+  const VectorX ud = actuationVelocity(hm, hd);
   forwardKinematics(hm.tree, hd.tree, hd.q, hd.qd);
   const int frame = static_cast<int>(hm.tree.frames.size()) - 1;
   const Motion v = frameVelocity(hm.tree, hd.tree, frame, ReferenceFrame::WorldAligned);
   Matrix6X Jy(6, hm.m), Ju(6, hm.m);
   frameJacobianIndependent(hm, hd, frame, ReferenceFrame::WorldAligned, Jy);
   EXPECT_LT(relErr(Jy * yd, v.toVector()), 1e-12);
-  if (hm.p == hm.m) {
-    frameJacobianActuation(hm, hd, frame, ReferenceFrame::WorldAligned, Ju);
-    EXPECT_LT(relErr(Ju * ud, v.toVector()), 1e-10);
-  }
+  frameJacobianActuation(hm, hd, frame, ReferenceFrame::WorldAligned, Ju);
+  EXPECT_LT(relErr(Ju * ud, v.toVector()), 1e-10);
 }
 
 TEST_P(Hybrid, ForwardSystemStateInvertsSystemState) {
@@ -173,7 +185,7 @@ TEST_P(Hybrid, ForwardSystemStateInvertsSystemState) {
   std::mt19937 rng(37);
   for (int trial = 0; trial < 5; ++trial) {
     HybridData hd(hm), fwd(hm);
-    const VectorX y = randomY(hm, rng);
+    const VectorX y = randomY(hm, rng, nh().scale);
     const VectorX yd = randomVector(hm.m, rng), ydd = randomVector(hm.m, rng);
     systemState(hm, hd, y, yd, ydd);
     // fwd starts from the reference: the forward map must find the same (physical) branch.
@@ -195,7 +207,7 @@ TEST_P(Hybrid, ExternalWrenchesAndInverseStatics) {
   const HybridModel& hm = nh().model;
   HybridData hd(hm);
   std::mt19937 rng(38);
-  const VectorX y = randomY(hm, rng);
+  const VectorX y = randomY(hm, rng, nh().scale);
   ExternalForces f(hm.tree.nbodies);
   f.back() = Force(Vector3(0.1, -0.2, 0.3), Vector3(5.0, -3.0, 20.0));
   inverseStatics(hm, hd, y, &f);

@@ -18,7 +18,9 @@ struct HybridData {
 
   Data tree;                        ///< workspace of the tree algorithms
   std::vector<ModuleState> modules;  ///< per-module closure state (warm starts, G_i, g_i, G_u,i)
-  std::vector<Eigen::PartialPivLU<MatrixX>> Gu_lu;  ///< factorization of each square G_u,i
+  /// Per module: G_u,i⁻¹ (m_i×p_i), or the pseudo-inverse (G_uᵀG_u)⁻¹G_uᵀ for redundant actuation.
+  std::vector<MatrixX> Gu_solve;
+  std::vector<MatrixX> Gu_work, Gu_normal, Gu_normal_inv;  ///< workspaces of the inversion
 
   VectorX y, yd, ydd;   ///< independent coordinates (nqy, m, m)
   VectorX q, qd, qdd;   ///< spanning tree (nq, n, n)
@@ -34,7 +36,8 @@ struct HybridData {
   Eigen::LLT<MatrixX> Hy_llt;
   VectorX rhs;  ///< m
   VectorX tmp_n;  ///< n
-  MatrixX W1, W2;  ///< m × max(m, 6) workspaces for block solves
+  VectorX tmp_p;  ///< p
+  MatrixX W1, W2;  ///< max(m, 6) × m workspaces for block solves
 };
 
 }  // namespace spindle

@@ -24,6 +24,7 @@ struct ModuleWorkspace {
 /// into it without allocating.
 struct ModuleState {
   VectorX y;   ///< independent positions (size nqy)
+  VectorX yd;  ///< zeros of the size of ẏ (m), for closures at rest without allocating
   VectorX q;   ///< spanning-tree positions of the module, in its joint order (size nq)
   MatrixX G;   ///< ∂q/∂y, n×m (loop-closure Jacobian, book eq. 7.17)
   VectorX g;   ///< Ġ ẏ, size n (bias acceleration, q̈ = G ÿ + g)

@@ -12,6 +12,8 @@ namespace spindle::test {
 struct NamedHybrid {
   std::string name;
   HybridModel model;
+  /// Fraction of each module's reach that random states use (see hybrid_models.cpp for reasons).
+  double scale = 0.5;
 };
 
 /// Every hybrid model the tests run on (loaded once).

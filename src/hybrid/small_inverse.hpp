@@ -1,0 +1,43 @@
+#pragma once
+// Inverse of the small square matrices of one module (G_u,i is 1×1 to 6×6), in preallocated
+// storage: Eigen's decompositions allocate in compute() and rcond(), which the hot paths may not.
+
+#include <cmath>
+
+#include "spindle/spatial/types.hpp"
+
+namespace spindle::detail {
+
+/// inv = A⁻¹ by Gauss–Jordan elimination with partial pivoting; `work` must have A's size and is
+/// overwritten. Returns the reciprocal 1-norm condition number 1/(‖A‖₁‖A⁻¹‖₁), 0 if A is singular.
+template <typename MA, typename MI, typename MW>
+double invertSmall(const MA& A, MI& inv, MW& work) {
+  const int n = static_cast<int>(A.rows());
+  work = A;
+  inv.setIdentity();
+  for (int c = 0; c < n; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::abs(work(r, c)) > std::abs(work(piv, c))) piv = r;
+    const double d = work(piv, c);
+    if (!(std::abs(d) > 0.0)) return 0.0;
+    if (piv != c) {
+      work.row(piv).swap(work.row(c));
+      inv.row(piv).swap(inv.row(c));
+    }
+    work.row(c) /= d;
+    inv.row(c) /= d;
+    for (int r = 0; r < n; ++r) {
+      if (r == c) continue;
+      const double f = work(r, c);
+      if (f == 0.0) continue;
+      work.row(r) -= f * work.row(c);
+      inv.row(r) -= f * inv.row(c);
+    }
+  }
+  const double na = A.cwiseAbs().colwise().sum().maxCoeff();
+  const double ni = inv.cwiseAbs().colwise().sum().maxCoeff();
+  return (na > 0.0 && ni > 0.0 && std::isfinite(ni)) ? 1.0 / (na * ni) : 0.0;
+}
+
+}  // namespace spindle::detail
