@@ -7,6 +7,7 @@
 #include "spindle/submechanisms/numerical.hpp"
 #include "spindle/submechanisms/rrpr.hpp"
 #include "spindle/submechanisms/serial.hpp"
+#include "spindle/submechanisms/sprr2u1.hpp"
 
 namespace spindle {
 
@@ -25,7 +26,7 @@ struct AnalyticalType {
 const std::vector<AnalyticalType>& analyticalTypes() {
   static const std::vector<AnalyticalType> types = {
       {"1-RRPR", {"rrPr", "RRPR", "1-RRPR", "lambda"}, createRrprModule},
-      {"2-SPRR+1U", {"2SPRR+1U", "2-SPRR+1U"}, nullptr},
+      {"2-SPRR+1U", {"2SPRR+1U", "2-SPRR+1U"}, createSprr2u1Module},
       {"2-SPU+1U", {"2SPU+1U", "2-SPU+1U"}, nullptr},
       {"2-SU[RRPR]+1U", {"2SURRPR+1U", "2SU[RRPR]+1U", "2-SU[RRPR]+1U", "2SPU+2RSU+1U"}, nullptr},
       {"6-UPS", {"6UPS", "6-UPS"}, nullptr},

@@ -1,0 +1,143 @@
+#pragma once
+/// @file sprr2u1.hpp
+/// @brief The RH5 ankle 2-SPRR+1U (book ch. 4.2; HyRoDyn type "2SPRR+1U"), closed analytically.
+
+#include <string>
+#include <vector>
+
+#include "spindle/spatial/se3.hpp"
+#include "spindle/submechanisms/submechanism.hpp"
+
+namespace spindle {
+
+/// Options of the forward map u → y (Newton on the closed-form inverse kinematics).
+struct Sprr2u1Options {
+  double tolerance = 1e-13;  ///< on ‖u − IK(y)‖∞ [m]
+  int max_iterations = 20;   ///< Newton steps of independentFromActuated
+  int seed_grid = 48;        ///< forwardSolutions: seeds per angle over (−π, π]²
+};
+
+/// A central universal joint (roll θ, then pitch φ about the rolled axis) carries the foot; two
+/// legs S-P-R-R join the shank to it. Leg i: a spherical joint at the shank point s_i (in the tree
+/// two revolutes B_i1, B_i2 with a common origin), the actuated prismatic rod Act_i, a revolute at
+/// the rod end k_i and the offset link of length r to a revolute E_i on the foot with axis n̂. The
+/// rod end moves on the circle of radius r about the E_i axis. y = (θ, φ), u = the two rod
+/// coordinates (the prismatic joints' values, zero at the URDF's q = 0).
+///
+/// Geometry comes from the module URDF assembled at q = 0 (the rod end k_i is the origin of the
+/// Act_i child link). Joints are recognised by their place in the tree: roll hangs from the root
+/// and carries pitch; the two E joints hang from the pitch link; B_i1 hangs from the root, B_i2
+/// from B_i1, Act_i from B_i2; leg i is the one of spec.active[i], its E joint the one nearest to
+/// its rod end.
+///
+/// Inverse kinematics (book eqs. 4.1–4.3), with δ_i = s_i − c_i (c_i the circle centre on the E_i
+/// axis), w = n̂·δ_i, ρ = ‖n̂ × δ_i‖ and the rod end at angle β_i from the projection of s_i:
+///   d_i² = w² + ρ² + r² − 2 r ρ cos β_i,   β_i = 0 in the book: d_i² = w² + (ρ − r)²   (eq. 4.2).
+/// β_i = 0 makes the rod perpendicular to the circle's tangent t, the axis of the revolute at k_i
+/// (nearest-point branch). The published RH5 URDFs round their angles to ~1e-5 rad, which leaves
+/// the rod up to 1.3e-3 rad off t at q = 0; the revolute's axis τ_i is then t made perpendicular
+/// to the rod at q = 0 (fixed in the E link), and τ·(s − k) = 0 gives β_i in closed form
+/// (ρ (τ_m cos β − τ_t sin β) = τ_m r − τ_n w; τ = t gives β = 0). This is the universal cut joint
+/// (rod spin, τ) at the rod end of a NUMERICAL model of the same URDF. The passive angles follow in
+/// closed form (E_i from k_i on the circle, B_i1, B_i2 from pointing the rod at k_i, the prismatic
+/// coordinate from ‖k_i − s_i‖), G and g by differentiating these relations (rigid-body velocity
+/// and acceleration of k_i, the rod-end condition, the 3×3 leg Jacobian).
+///
+/// A prismatic axis that misses s_i (LLAnkle's Act1 is tilted by 1.1e-4 rad) makes the rod axis
+/// differ from the line s_i k_i; β_i is then polished by Newton on the exact condition (rod axis
+/// ⊥ τ) from the closed form, two steps for such rounding. Legs whose rod passes through s_i (the
+/// book's, LRAnkle's) take no step.
+class Sprr2u1Module final : public Submechanism {
+ public:
+  /// One S-P-R-R leg, resolved from the URDF at q = 0.
+  struct Leg {
+    // Foot side, in the frame of the pitch link (the foot).
+    Vector3 c;   ///< centre of the rod-end circle, on the E axis
+    Vector3 n;   ///< unit E axis n̂
+    Vector3 m0;  ///< unit radial direction from c to the rod end at q = 0
+    double r = 0.0;  ///< offset-link length (circle radius)
+    // Shank side, in the module's base frame.
+    Vector3 s;          ///< S-joint centre s_i (origin of B_i1)
+    /// Axis τ of the revolute at the rod end in the rod end's frame (n̂, m̂, t): (0, 0, 1) in the
+    /// book; see the class comment.
+    Vector3 tau = Vector3::UnitZ();
+    double tau_plane = 1.0;    ///< ‖(τ_m, τ_t)‖
+    double tau_phase = 0.0;    ///< atan2(τ_t, τ_m)
+    double beta_branch = 1.0;  ///< which of the two rod-end solutions holds q = 0
+    Matrix3 R1;         ///< B_i1 joint frame in the base frame
+    Vector3 a1;         ///< B_i1 axis in its joint frame
+    Matrix3 R12;        ///< B_i2 joint frame in the B_i1 link frame (origin at s_i)
+    Vector3 a2;         ///< B_i2 axis in its joint frame
+    Vector3 o;          ///< rod end in the B_i2 link frame at zero stroke
+    Vector3 a;          ///< prismatic axis in the B_i2 link frame: rod end = o + d a
+    bool rod_through_s = true;  ///< the prismatic line passes through s_i (β_i needs no polish)
+    double stroke_sign = 1.0;  ///< root of ‖o + d a‖ = d_i that gives d = 0 at q = 0
+    double u_branch = 1.0;     ///< which of the two B_i1/B_i2 solutions holds q = 0
+    int iE = -1, iB1 = -1, iB2 = -1, iAct = -1;  ///< module coordinates
+  };
+
+  /// Loads spec.file_path; `source_file` names the submechanism file in messages. Throws
+  /// ModelError (naming the URDF, the module and the reason) if the tree is not a 2-SPRR+1U.
+  Sprr2u1Module(const ModuleSpec& spec, const std::string& source_file, const Sprr2u1Options& options = {});
+
+  std::string typeName() const override { return "2-SPRR+1U"; }
+  /// The reference state y = 0 with q = γ(0) (= 0 for a URDF assembled at q = 0), G and G_u.
+  ModuleState createState() const override;
+  void closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const override;
+  /// Newton on the closed-form IK, y ← y + A⁻¹(u − IK(y)) with A = ∂u/∂y, from s.y.
+  void independentFromActuated(ConstVectorRef u, ModuleState& s) const override;
+
+  /// IK: the actuator coordinates u for y. Throws NumericalError outside the workspace.
+  Eigen::Vector2d actuated(const Eigen::Vector2d& y) const;
+  /// The book's actuator lengths d_i = ‖k_i − s_i‖ [m] for y (Table 4.1 / eq. 4.2).
+  Eigen::Vector2d rodLengths(const Eigen::Vector2d& y) const;
+  /// A = ∂u/∂y, the inverse of the book's Jacobian J (eq. 4.15: ẏ = J u̇, J = A⁻¹).
+  Eigen::Matrix2d actuatorJacobian(const Eigen::Vector2d& y) const;
+  /// Dexterity c(J) = σ_min/σ_max of the actuator Jacobian (book §4.2; the same for A and A⁻¹).
+  double inverseConditionNumber(const Eigen::Vector2d& y) const;
+  /// All real solutions y ∈ (−π, π]² of IK(y) = u on the nearest-point branch (book ch. 4.2.4:
+  /// up to 8, 6 on the Table 4.1 geometry for d = (221, 228.3) mm): Newton from a seed grid,
+  /// duplicates merged; sorted by distance from y = 0. Empty if there is none.
+  std::vector<Eigen::Vector2d> forwardSolutions(const Eigen::Vector2d& u) const;
+
+  const Leg& leg(int i) const { return legs_[i]; }
+  /// Module coordinates of roll and pitch.
+  int rollIndex() const { return i_roll_; }
+  int pitchIndex() const { return i_pitch_; }
+
+ private:
+  struct Pose;
+  struct LegState;
+  Pose footPose(const Eigen::Vector2d& y) const;
+  // Each returns nullptr, or why y is outside the workspace.
+  /// Places the rod end at angle β on its circle; the stroke from its distance to s.
+  const char* placeRodEnd(const Leg& leg, double beta, LegState& l) const;
+  /// B_i1, B_i2 pointing the rod at the rod end, the leg's axes and Jacobian.
+  const char* pointRod(const Leg& leg, LegState& l) const;
+  /// The whole leg for the foot pose: closed-form β, then the S joint (and the polish).
+  const char* solveLeg(const Leg& leg, const Pose& foot, LegState& l) const;
+  /// The E rate and the leg rates (ḃ1, ḃ2, ḋ) for the foot twist V_F.
+  void legRates(const LegState& l, const Motion& V_F, double& e_dot, Vector3& x) const;
+  /// u (and A = ∂u/∂y if asked) for y; nullptr, or why y is outside the workspace.
+  const char* evaluateActuators(const Eigen::Vector2d& y, Eigen::Vector2d& u, Eigen::Matrix2d* A) const;
+  /// Newton from y with at most max_iterations steps; nullptr, or why it did not converge.
+  const char* solveForward(const Eigen::Vector2d& u, Eigen::Vector2d& y, int max_iterations) const;
+  void closeAt(const Eigen::Vector2d& y, const Eigen::Vector2d& yd, ModuleState& s) const;
+  [[noreturn]] void fail(const std::string& reason) const;
+
+  std::string source_;
+  Sprr2u1Options options_;
+  // The central U: placements of the roll and pitch joints (roll in the base frame, pitch in the
+  // roll link) and their axes in the joint frames.
+  SE3 X_roll_, X_pitch_;
+  Vector3 a_roll_, a_pitch_;
+  int i_roll_ = 0, i_pitch_ = 1;  ///< module coordinates
+  int y_roll_ = 0, y_pitch_ = 1;  ///< positions in y (spec.independent order)
+  Leg legs_[2];
+  double length_scale_ = 1.0;  ///< for relative tolerances [m]
+};
+
+/// Factory of the registry's "2-SPRR+1U" row.
+SubmechanismPtr createSprr2u1Module(const ModuleSpec& spec, const std::string& source_file);
+
+}  // namespace spindle
