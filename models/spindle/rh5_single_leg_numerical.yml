@@ -3,7 +3,10 @@
 # modules of ../arc-opt-wbc/models/rh5/hyrodyn/rh5_single_leg_hybrid.yml. Same joints, same module
 # URDFs. Cut joints (as in HyRoDyn, the cut frame is the predecessor body's frame):
 #  - lambda modules (Hip3, Knee): a revolute cut at the piston end; in-plane translations TX, TY.
-#  - ankle: a universal cut at each rod end; three translations and the rotation about x.
+#  - ankle: a universal cut at each rod end: three translations and one rotation. The universal
+#    joint's axes are the rod (fixed in the rod) and the tangent τ of the rod end's circle about the
+#    foot-side revolute joint, made orthogonal to the rod (fixed in that link); the constrained
+#    rotation is τ × rod in the rod's frame, computed from LLAnkle.urdf (0.55° from the frame's x).
 # Spanning-tree URDF: ../arc-opt-wbc/models/rh5/urdf/rh5_single_leg_hybrid.urdf
 submechanisms:
 - name: two_revolute_joints
@@ -26,7 +29,7 @@ submechanisms:
     successor_body: LLHip3_Link
     constraint_axes:
     - {name: loopTX, axis: [0, 0, 0, 1, 0, 0]}
-    - {name: loopTY, axis: [0, 0, 0, 0, 1, 0]}
+    - {name: loopTY, axis: [0, 0, 0, 0, 0.999999999996479, -2.65358979335273e-06]}  # ⊥ LLHip3_B11's axis (the frame's rpy is rounded)
 
 - name: lambda_mechanism
   type: NUMERICAL
@@ -59,7 +62,7 @@ submechanisms:
     - {name: loopTX, axis: [0, 0, 0, 1, 0, 0]}
     - {name: loopTY, axis: [0, 0, 0, 0, 1, 0]}
     - {name: loopTZ, axis: [0, 0, 0, 0, 0, 1]}
-    - {name: loopRX, axis: [1, 0, 0, 0, 0, 0]}
+    - {name: loopR, axis: [-0.999954050001538, 0.00958633848360132, 0, 0, 0, 0]}
   - cut_joint: LLAnkle_cut2
     predecessor_body: LLAnkle_Act2_Link
     successor_body: LLAnkle_E21_Link
@@ -67,4 +70,4 @@ submechanisms:
     - {name: loopTX, axis: [0, 0, 0, 1, 0, 0]}
     - {name: loopTY, axis: [0, 0, 0, 0, 1, 0]}
     - {name: loopTZ, axis: [0, 0, 0, 0, 0, 1]}
-    - {name: loopRX, axis: [1, 0, 0, 0, 0, 0]}
+    - {name: loopR, axis: [-0.999959997529323, -0.00894445868439645, 0, 0, 0, 0]}

@@ -31,13 +31,15 @@ bool compareModuleGeometry(const Model& tree, const ModuleSpec& spec, std::vecto
   } catch (const Error&) {
     return true;  // the module itself reports problems with its URDF
   }
+  // Reference: the link moved by the module's first joint, present in both files (the module's
+  // base link often is not in its own URDF).
   const int first = tree.jointIndex(spec.spanning_tree.front());
-  const std::string& base_link = tree.body_name[tree.parent[first]];
+  const std::string& base_link = tree.body_name[first];
   const auto base_mod = mod.findFrame(base_link);
   const auto base_tree = tree.findFrame(base_link);
   const std::string who = "module '" + spec.label() + "'";
   if (!base_mod || !base_tree) {
-    warnings.push_back(who + ": base link '" + base_link + "' is not in " + baseName(spec.file_path) +
+    warnings.push_back(who + ": link '" + base_link + "' is not in " + baseName(spec.file_path) +
                        "; module geometry not compared with the spanning tree");
     return true;
   }

@@ -1,5 +1,7 @@
 #include "spindle/submechanisms/rrpr.hpp"
 
+#include "spindle/submechanisms/numerical.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -113,8 +115,9 @@ RrprModule::RrprModule(const ModuleSpec& spec, const std::string& source_file)
   const Vector3 e3 = Xp.R * (Xa.R * model.axis[ba]);
   const double tilt = std::asin(std::min(1.0, a_c.cross(a_B).norm()));
   if (tilt > kAxisTolerance)
-    fail("the axes of '" + crank_name + "' and '" + passive_name + "' are not parallel (" + str(tilt) +
-         " rad apart); a 1-RRPR module is planar");
+    throw NonPlanarLambdaError(file, who,
+                               "the axes of '" + crank_name + "' and '" + passive_name + "' are not parallel (" +
+                                   str(tilt) + " rad apart); a 1-RRPR module is planar");
   const double skew_angle = std::asin(std::min(1.0, std::abs(e3.dot(a_B))));
   if (skew_angle > kAxisTolerance)
     fail("the axis of '" + act_name + "' is not normal to the revolute axes (" + str(skew_angle) + " rad off)");
@@ -291,8 +294,50 @@ void RrprModule::independentFromActuated(ConstVectorRef u, ModuleState& s) const
   closeAt(prev + (std::abs(d0) <= std::abs(d1) ? d0 : d1), 0.0, s);
 }
 
+namespace {
+// The lambda's loop as NUMERICAL: a revolute cut at the origin of the piston's link (where it is
+// pinned to the crank link), constraining the translations normal to the passive axis.
+SubmechanismPtr numericalLambda(const ModuleSpec& spec, const std::string& source_file, const std::string& why) {
+  const Model model = loadUrdf(spec.file_path);
+  const Roles roles = rolesOf(spec, source_file);
+  const int bp = model.jointIndex(spec.spanning_tree[roles.passive]);
+  const int ba = model.jointIndex(spec.spanning_tree[roles.actuator]);
+  const int bc = model.jointIndex(spec.spanning_tree[roles.crank]);
+  // Passive axis in the piston link's frame (the piston only translates relative to it).
+  const Vector3 n = (model.joint_placement[ba].R.transpose() * model.axis[bp]).normalized();
+  const Vector3 e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+  ModuleSpec num = spec;
+  num.type = "NUMERICAL";
+  LoopConstraintSpec lc;
+  lc.cut_joint = spec.spanning_tree[roles.actuator] + "_cut";
+  lc.predecessor_body = model.body_name[ba];
+  lc.successor_body = model.body_name[bc];
+  for (const Vector3& e : {e1, e2}) {
+    ConstraintAxis ax;
+    ax.name = "in-plane translation";
+    ax.axis << Vector3::Zero(), e;
+    lc.axes.push_back(ax);
+  }
+  num.loop_constraints = {lc};
+  // The file is either the module URDF or a spanning tree that contains the module.
+  const bool is_tree = model.nv > static_cast<int>(spec.spanning_tree.size());
+  std::string tree_file;
+  if (is_tree) {
+    tree_file = spec.file_path;
+    num.file_path.clear();
+  }
+  auto mod = std::make_shared<NumericalModule>(num, source_file, tree_file);
+  mod->addNote(moduleLabel(spec) + ": " + why + "; closed numerically with a revolute cut at the piston end instead");
+  return mod;
+}
+}  // namespace
+
 SubmechanismPtr createRrprModule(const ModuleSpec& spec, const std::string& source_file) {
-  return std::make_shared<RrprModule>(spec, source_file);
+  try {
+    return std::make_shared<RrprModule>(spec, source_file);
+  } catch (const NonPlanarLambdaError& e) {
+    return numericalLambda(spec, source_file, e.reason());
+  }
 }
 
 }  // namespace spindle

@@ -321,17 +321,19 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
     if (indexOf(spec.spanning_tree, y) < 0)
       throw ModelError(source_file, who, "independent joint '" + y + "' is not in its spanning tree");
 
-  UrdfOptions uo;
-  uo.joint_order = spec.spanning_tree;
-  const Model model = loadUrdf(file, uo);
+  // The file is the module URDF or a spanning tree that contains the module; the module's base is
+  // the link that carries the roll joint, and only the module's joints are looked at.
+  const Model model = loadUrdf(file);
   const auto bad = [&](const std::string& reason) { throw ModelError(file, who, reason + "; not a 2-SPRR+1U"); };
   const auto coord = [&](int body) { return indexOf(spec.spanning_tree, model.joint_name[body]); };
   const auto revolute = [&](int body) { return model.joint_type[body] == JointType::Revolute; };
 
   // The central U: the independent joint on the root carries the other.
   const int j0 = model.jointIndex(spec.independent[0]), j1 = model.jointIndex(spec.independent[1]);
-  const int roll = model.parent[j0] == 0 ? j0 : j1, pitch = roll == j0 ? j1 : j0;
-  if (model.parent[roll] != 0 || model.parent[pitch] != roll)
+  const int roll = coord(model.parent[j0]) < 0 ? j0 : j1, pitch = roll == j0 ? j1 : j0;
+  const int base = model.parent[roll];
+  const auto inModule = [&](int body) { return coord(body) >= 0; };
+  if (coord(base) >= 0 || model.parent[pitch] != roll)
     bad("the independent joints '" + spec.independent[0] + "' and '" + spec.independent[1] +
         "' must form a chain from the root link (roll, then pitch)");
   if (!revolute(roll) || !revolute(pitch)) bad("roll and pitch must be revolute joints");
@@ -346,11 +348,15 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
 
   Data data(model);
   forwardKinematics(model, data, model.neutral());
+  // Everything below is in the base link's frame.
+  const SE3 base_inv = data.oMi[base].inverse();
+  for (SE3& T : data.oMi) T = base_inv * T;
   const SE3& T_foot0 = data.oMi[pitch];
 
   // Foot side first (it tells a wrong choice of independent joints): two revolute leaves E_i.
   std::vector<int> e_joints;
   for (int b : model.children[pitch]) {
+    if (!inModule(b)) continue;
     if (!revolute(b) || !model.children[b].empty())
       bad("'" + model.joint_name[b] + "' hangs from the foot (the link of pitch joint '" + model.joint_name[pitch] +
           "') but is not a revolute leaf E_i");
@@ -360,8 +366,8 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
     bad("the foot (the link of pitch joint '" + model.joint_name[pitch] + "') must carry exactly two revolutes E_i");
   // Shank side: every other child of the root is the first revolute of an S joint.
   std::vector<LegRoles> chains;
-  for (int b : model.children[0]) {
-    if (b == roll) continue;
+  for (int b : model.children[base]) {
+    if (b == roll || !inModule(b)) continue;
     LegRoles c;
     c.b1 = b;
     if (!revolute(b) || model.children[b].size() != 1)

@@ -309,14 +309,26 @@ TEST(Rrpr, HyRoDynReferenceValues) {
 TEST(Rrpr, PublishedLLHip3HasNonParallelAxes) {
   const ModuleSpec spec = lambdaSpec(test::modelPath("arc-opt-wbc/models/rh5/hyrodyn/LLHip3.urdf"), "LLHip3",
                                      "LLHip3_B11", "LLHip3_Act1");
+  // The analytical module refuses it, naming file, module and reason ...
   try {
-    makeRrpr(spec);
-    FAIL() << "LLHip3.urdf was accepted";
-  } catch (const ModelError& err) {
+    RrprModule module(spec, "test.yml");
+    FAIL() << "LLHip3.urdf was accepted as a planar lambda";
+  } catch (const NonPlanarLambdaError& err) {
     EXPECT_NE(std::string(err.what()).find("LLHip3.urdf"), std::string::npos) << err.what();
     EXPECT_NE(err.reason().find("not parallel"), std::string::npos) << err.what();
     EXPECT_NE(err.element().find("LLHip3"), std::string::npos) << err.what();
   }
+  // ... and the registry closes that file numerically instead, saying so.
+  const SubmechanismPtr mod = createSubmechanism(spec, "test.yml");
+  ASSERT_EQ(mod->typeName(), "NUMERICAL");
+  bool noted = false;
+  for (const std::string& n : mod->notes()) noted |= n.find("not parallel") != std::string::npos && n.find("numerically") != std::string::npos;
+  EXPECT_TRUE(noted);
+  ModuleState s = mod->createState();
+  mod->closure(vec1(0.1), vec1(0.0), s);
+  const auto* num = dynamic_cast<const NumericalModule*>(mod.get());
+  ASSERT_NE(num, nullptr);
+  EXPECT_LT(num->residual(s.q).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 // ---------------------------------------------------------------------------------------------

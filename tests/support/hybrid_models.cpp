@@ -16,6 +16,12 @@ const std::vector<NamedHybrid>& hybridModels() {
     const std::string rh5 = "arc-opt-wbc/models/rh5/";
     m.push_back({"rh5_leg_numerical", loadHybridModel(modelPath(rh5 + "urdf/rh5_single_leg_hybrid.urdf"),
                                                       modelPath("spindle/rh5_single_leg_numerical.yml"))});
+    m.push_back({"rh5_leg_analytical", loadHybridModel(modelPath(rh5 + "urdf/rh5_single_leg_hybrid.urdf"),
+                                                       modelPath(rh5 + "hyrodyn/rh5_single_leg_hybrid.yml"))});
+    m.push_back({"rh5_legs_analytical", loadHybridModel(modelPath(rh5 + "urdf/rh5_legs_hybrid.urdf"),
+                                                        modelPath(rh5 + "hyrodyn/rh5_legs_hybrid.yml"))});
+    m.push_back({"rh5_leg_dfki_analytical", loadHybridModel(modelPath("dfki-hyrodyn/robot/leg/urdf/leg.urdf"),
+                                                            modelPath(rh5 + "hyrodyn/rh5_single_leg_hybrid.yml"))});
     m.push_back({"rh5_leg_tree_numerical", loadHybridModel(modelPath("dfki-hyrodyn/robot/leg/urdf/leg.urdf"),
                                                            modelPath("spindle/rh5_leg_tree_numerical.yml"))});
     // HyPer-2's knee and ankle cut joints enter the loop constraints only at second order; spindle

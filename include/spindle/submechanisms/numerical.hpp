@@ -52,6 +52,8 @@ class NumericalModule final : public Submechanism {
   const Model& model() const { return model_; }
   int constraintRows() const { return rows_; }
   std::vector<std::string> notes() const override { return notes_; }
+  /// Adds a remark (e.g. why a module of an analytical type is closed numerically).
+  void addNote(const std::string& note) { notes_.push_back(note); }
 
   /// One cut joint, resolved against the module model.
   struct Cut {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "spindle/error.hpp"
 #include "spindle/submechanisms/submechanism.hpp"
 
 namespace spindle {
@@ -27,6 +28,12 @@ namespace spindle {
 /// to about 1e-5 rad, so the crank axis is only nearly parallel to the passive axis; the crank
 /// point's path projected onto that plane is then an ellipse, p(θ) = c₀ + c₁ cos θ + c₂ sin θ,
 /// and γ(y) is exact for it.
+/// Thrown when a module URDF's revolute axes are not parallel: it is not a planar lambda.
+class NonPlanarLambdaError : public ModelError {
+ public:
+  using ModelError::ModelError;
+};
+
 class RrprModule final : public Submechanism {
  public:
   /// The module geometry in the plane normal to the passive axis, origin at B, fixed frame
@@ -87,6 +94,10 @@ class RrprModule final : public Submechanism {
 };
 
 /// Factory of the registry's "1-RRPR" row.
+/// The analytical module; if the module URDF's axes are not parallel (a published file that is
+/// not a planar lambda, e.g. arc-opt-wbc's LLHip3.urdf), the module is closed numerically instead,
+/// with the lambda's cut joint (a revolute at the piston end: the two translations normal to the
+/// passive axis), and a note says so.
 SubmechanismPtr createRrprModule(const ModuleSpec& spec, const std::string& source_file);
 
 }  // namespace spindle
