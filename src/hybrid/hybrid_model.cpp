@@ -17,6 +17,10 @@ namespace spindle {
 
 namespace {
 
+// Module URDFs are often rounded differently from the tree; even 1e-6 m of disagreement leaves
+// loop-closure errors of that size in the tree, far above what the algorithms guarantee.
+constexpr double kGeometryTolerance = 1e-9;
+
 std::string baseName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
 // Module joints (as listed) of a loaded module URDF against the spanning tree: both must place
@@ -62,7 +66,7 @@ bool compareModuleGeometry(const Model& tree, const ModuleSpec& spec, std::vecto
     const SE3 a = Tt0 * dt.oMi[bt], b = Tm0 * dm.oMi[bm];
     const double dp = (a.p - b.p).norm(), dR = (a.R - b.R).norm();
     const double dax = (a.R * tree.axis[bt] - b.R * mod.axis[bm]).norm();
-    if (dp > 1e-5 || dR > 1e-5 || dax > 1e-5 || tree.joint_type[bt] != mod.joint_type[bm]) {
+    if (dp > kGeometryTolerance || dR > kGeometryTolerance || dax > kGeometryTolerance || tree.joint_type[bt] != mod.joint_type[bm]) {
       std::ostringstream msg;
       msg << who << ": joint '" << j << "' differs between " << baseName(spec.file_path) << " and the spanning tree "
           << "(position by " << dp << " m, axis by " << dax << ")";

@@ -1,7 +1,7 @@
 // The same robot with analytical and with NUMERICAL modules: the RH5 leg of DFKI's HyRoDyn
-// (leg.urdf), with the analytical 1-RRPR and 2-SPRR+1U modules of rh5_single_leg_hybrid.yml against
-// every loop closed numerically on the same tree (rh5_leg_tree_numerical.yml). Spanning-tree state
-// and actuator forces must agree to 1e-10.
+// (leg.urdf) and the RH5 legs with a free flyer (arc-opt-wbc), with the analytical 1-RRPR and
+// 2-SPRR+1U modules of the published files against every loop closed numerically on the same tree
+// (models/spindle/*_numerical.yml). Spanning-tree state, G, g and actuator forces agree to 1e-10.
 #include <gtest/gtest.h>
 
 #include "hybrid_models.hpp"
@@ -19,16 +19,16 @@ const HybridModel& byName(const std::string& name) {
 }
 }  // namespace
 
-TEST(AnalyticalVsNumerical, RH5LegStateJacobianBiasAndForces) {
-  const HybridModel& an = byName("rh5_leg_dfki_analytical");
-  const HybridModel& nu = byName("rh5_leg_tree_numerical");
-  ASSERT_EQ(an.modules[1]->typeName(), "1-RRPR");
-  ASSERT_EQ(an.modules[3]->typeName(), "2-SPRR+1U");
-  ASSERT_EQ(nu.modules[3]->typeName(), "NUMERICAL");
+void compare(const HybridModel& an, const HybridModel& nu) {
+  int analytical = 0;
+  for (const auto& mod : an.modules) analytical += mod->typeName() == "1-RRPR" || mod->typeName() == "2-SPRR+1U";
+  EXPECT_GE(analytical, 3);
+  for (const auto& mod : nu.modules) EXPECT_TRUE(mod->isSerial() || mod->typeName() == "NUMERICAL");
   std::mt19937 rng(41);
   for (int trial = 0; trial < 50; ++trial) {
     HybridData da(an), dn(nu);
     const VectorX y = randomY(an, rng, 0.5);
+    ASSERT_EQ(an.m, nu.m);
     const VectorX yd = randomVector(an.m, rng), ydd = randomVector(an.m, rng);
     inverseDynamics(an, da, y, yd, ydd);
     inverseDynamics(nu, dn, y, yd, ydd);
@@ -42,3 +42,6 @@ TEST(AnalyticalVsNumerical, RH5LegStateJacobianBiasAndForces) {
     EXPECT_LT(relErr(da.tau_u, dn.tau_u), 1e-10);
   }
 }
+
+TEST(AnalyticalVsNumerical, RH5Leg) { compare(byName("rh5_leg_dfki_analytical"), byName("rh5_leg_tree_numerical")); }
+TEST(AnalyticalVsNumerical, RH5LegsWithFreeFlyer) { compare(byName("rh5_legs_analytical"), byName("rh5_legs_numerical")); }

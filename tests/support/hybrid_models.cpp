@@ -20,6 +20,8 @@ const std::vector<NamedHybrid>& hybridModels() {
                                                        modelPath(rh5 + "hyrodyn/rh5_single_leg_hybrid.yml"))});
     m.push_back({"rh5_legs_analytical", loadHybridModel(modelPath(rh5 + "urdf/rh5_legs_hybrid.urdf"),
                                                         modelPath(rh5 + "hyrodyn/rh5_legs_hybrid.yml"))});
+    m.push_back({"rh5_legs_numerical", loadHybridModel(modelPath(rh5 + "urdf/rh5_legs_hybrid.urdf"),
+                                                       modelPath("spindle/rh5_legs_numerical.yml"))});
     m.push_back({"rh5_leg_dfki_analytical", loadHybridModel(modelPath("dfki-hyrodyn/robot/leg/urdf/leg.urdf"),
                                                             modelPath(rh5 + "hyrodyn/rh5_single_leg_hybrid.yml"))});
     m.push_back({"rh5_leg_tree_numerical", loadHybridModel(modelPath("dfki-hyrodyn/robot/leg/urdf/leg.urdf"),
