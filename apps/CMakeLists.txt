@@ -20,6 +20,7 @@ add_library(spindle_cli_util STATIC
   vector_parse.cpp
   json_writer.cpp
   text_table.cpp
+  csv_table.cpp
 )
 target_include_directories(spindle_cli_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -29,6 +30,12 @@ add_executable(spindle_cli
   info_command.cpp
   dynamics_command.cpp
   check_command.cpp
+  hybrid_info.cpp
+  hybrid_vectors.cpp
+  hybrid_run.cpp
+  state_command.cpp
+  idyn_command.cpp
+  fdyn_command.cpp
 )
 target_link_libraries(spindle_cli PRIVATE spindle spindle_cli_util ${SPINDLE_CLI11})
 set_target_properties(spindle_cli PROPERTIES

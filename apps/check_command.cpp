@@ -1,6 +1,7 @@
-// `spindle check MODEL`: a lint for a robot's CI. Every problem the strict loader would refuse
-// is listed, not only the first one it stops at.
+// `spindle check MODEL [SUBMECHANISMS]`: a lint for a robot's CI. Every problem the strict loader
+// would refuse is listed, not only the first one it stops at.
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -17,7 +18,29 @@ struct CheckArgs {
   ModelArgs model;
 };
 
+int checkHybrid(const CheckArgs& args, std::ostream& out) {
+  HybridModel hm;
+  try {
+    hm = loadHybrid(args.model, /*strict=*/false);  // lenient: collect every warning
+  } catch (const Error& e) {
+    out << oneLine(e.what()) << '\n';  // already "file: element: reason"
+    return kProblems;
+  }
+  // The spanning tree's own warnings are about the URDF; the others (module/tree mismatches,
+  // module notes) about the submechanism file.
+  const auto& tree_warnings = hm.tree.warnings;
+  for (const std::string& w : hm.warnings) {
+    const bool tree = std::find(tree_warnings.begin(), tree_warnings.end(), w) != tree_warnings.end();
+    out << (tree ? hm.urdf_file : hm.submechanism_file) << ": " << oneLine(w) << '\n';
+  }
+  if (!hm.warnings.empty()) return kProblems;
+  out << hm.submechanism_file << ": OK: hybrid model '" << hm.tree.name << "', " << hm.moduleCount()
+      << (hm.moduleCount() == 1 ? " module" : " modules") << ", n = " << hm.n() << ", m = " << hm.m << ", p = " << hm.p << ", loops = " << hm.loops << '\n';
+  return kOk;
+}
+
 int check(const CheckArgs& args, std::ostream& out) {
+  if (isHybrid(args.model)) return checkHybrid(args, out);
   Model model;
   try {
     // Lenient load, so that every implausibility is collected in Model::warnings.
@@ -41,7 +64,7 @@ Command addCheckCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "check",
       "Validate a model strictly: one line per problem and exit status 1 if there is any (warnings count)");
-  addModelArguments(*cmd, args->model);
+  addModelArguments(*cmd, args->model, ModelForms::TreeOrHybrid);
   return {cmd, [args] { return check(*args, std::cout); }};
 }
 

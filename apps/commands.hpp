@@ -24,5 +24,9 @@ struct Command {
 Command addInfoCommand(CLI::App& app);
 Command addDynamicsCommand(CLI::App& app);
 Command addCheckCommand(CLI::App& app);
+// Hybrid (series-parallel) robots: URDF + submechanism YAML, or SMURF.
+Command addStateCommand(CLI::App& app);
+Command addIdynCommand(CLI::App& app);
+Command addFdynCommand(CLI::App& app);
 
 }  // namespace spindle::cli

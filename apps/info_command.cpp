@@ -1,10 +1,12 @@
-// `spindle info MODEL`: what the loader made of a robot description.
+// `spindle info MODEL [SUBMECHANISMS]`: what the loader made of a robot description (a tree, or a
+// hybrid robot's module table).
 
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "commands.hpp"
+#include "hybrid_info.hpp"
 #include "json_writer.hpp"
 #include "model_source.hpp"
 #include "text_table.hpp"
@@ -125,10 +127,20 @@ void printJson(const Model& m, std::ostream& out) {
 
 Command addInfoCommand(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
-  CLI::App* cmd = app.add_subcommand("info", "Describe a model: DOF, mass, joints, limits, frames, warnings");
-  addModelArguments(*cmd, args->model);
+  CLI::App* cmd = app.add_subcommand(
+      "info", "Describe a model: DOF, mass, joints, limits, frames, warnings; for a hybrid robot its modules "
+              "(book Table 18.1)");
+  addModelArguments(*cmd, args->model, ModelForms::TreeOrHybrid);
   cmd->add_flag("--json", args->json, "Print one JSON object instead of tables");
   return {cmd, [args] {
+    if (isHybrid(args->model)) {
+      const HybridModel model = loadHybrid(args->model);
+      if (args->json)
+        printHybridInfoJson(model, std::cout);
+      else
+        printHybridInfoText(model, std::cout);
+      return kOk;
+    }
     const Model model = loadModel(args->model);
     if (args->json)
       printJson(model, std::cout);

@@ -23,8 +23,8 @@ std::string printable(std::string_view token) {
   return out;
 }
 
-double parseNumber(std::string_view token, std::size_t position) {
-  const std::string where = "value " + std::to_string(position) + " ('" + printable(token) + "')";
+// `where` names the token in messages, e.g. "value 3 ('abc')".
+double parseNumber(std::string_view token, const std::string& where) {
   std::string_view digits = token;
   // from_chars rejects a leading '+', which people do type ("+0.5").
   if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-' && digits[1] != '+') digits.remove_prefix(1);
@@ -58,7 +58,8 @@ std::vector<double> parseNumberList(std::string_view text) {
     }
     std::size_t end = i;
     while (end < text.size() && !isSeparator(text[end])) ++end;
-    values.push_back(parseNumber(text.substr(i, end - i), values.size() + 1));
+    const std::string_view token = text.substr(i, end - i);
+    values.push_back(parseNumber(token, "value " + std::to_string(values.size() + 1) + " ('" + printable(token) + "')"));
     comma_pending = false;
     i = end;
     skipBlanks();
@@ -82,6 +83,18 @@ std::vector<double> parseVectorOption(std::string_view option, std::string_view 
     throw VectorParseError(msg + ", got " + std::to_string(values.size()));
   }
   return values;
+}
+
+double parseSingleNumber(std::string_view text) {
+  std::size_t b = 0, e = text.size();
+  while (b < e && isBlank(text[b])) ++b;
+  while (e > b && isBlank(text[e - 1])) --e;
+  const std::string_view token = text.substr(b, e - b);
+  if (token.empty()) throw VectorParseError("empty value");
+  // Appended piecewise: GCC 12 warns (-Wrestrict, falsely) about "'" + std::string + "'" here.
+  std::string where(1, '\'');
+  where.append(printable(token)).push_back('\'');
+  return parseNumber(token, where);
 }
 
 }  // namespace spindle::cli

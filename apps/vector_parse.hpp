@@ -26,4 +26,8 @@ std::vector<double> parseNumberList(std::string_view text);
 std::vector<double> parseVectorOption(std::string_view option, std::string_view text, std::size_t expected,
                                       std::string_view count_reason);
 
+/// One finite number, optionally surrounded by blanks (a CSV cell). Messages quote the text:
+/// "'abc' is not a number", "empty value".
+double parseSingleNumber(std::string_view text);
+
 }  // namespace spindle::cli
