@@ -183,8 +183,10 @@ const char* Sprr2u1Module::solveLeg(const Leg& leg, const Pose& foot, LegState& 
   if (leg.rod_through_s) return nullptr;
   // The rod axis misses s: Newton on w3·τ = 0 from the closed form (its error is the tilt).
   for (int it = 0; it < 8; ++it) {
+    // f is the cosine between two unit vectors: 1e-14 is its rounding floor, where Newton's
+    // quadratic convergence stops paying (1e-15 is never reached, costing all 8 iterations).
     const double f = l.w3.dot(l.tau);
-    if (std::abs(f) <= 1e-15) return nullptr;
+    if (std::abs(f) <= 1e-14) return nullptr;
     if (const char* why = placeRodEnd(leg, l.beta - f / l.den, l)) return why;
     if (const char* why = pointRod(leg, l)) return why;
   }
