@@ -110,7 +110,8 @@ struct NumericalModule::Work final : ModuleWorkspace {
       : data(m), q(VectorX::Zero(n)), qd(VectorX::Zero(n)), phi(VectorX::Zero(rows)), k(VectorX::Zero(rows)),
         qm(m.neutral()), vm(VectorX::Zero(m.nv)), Km(MatrixX::Zero(rows, m.nv)), K(MatrixX::Zero(rows, n)),
         Jp(6, m.nv), Js(6, m.nv), step(VectorX::Zero(std::max(n_dep, n_nonactive))),
-        Ki(MatrixX::Zero(rows, 0)), Gd(MatrixX::Zero(n_dep, 0)), gd(VectorX::Zero(n_dep)), u_prev(VectorX::Zero(n)) {
+        Ki(MatrixX::Zero(rows, 0)), Gd(MatrixX::Zero(n_dep, 0)), gd(VectorX::Zero(n_dep)), u_prev(VectorX::Zero(n)),
+        zero_v(VectorX::Zero(m.nv)) {
     dep.resize(rows, n_dep);
     nonactive.resize(rows, n_nonactive);
   }
@@ -125,6 +126,7 @@ struct NumericalModule::Work final : ModuleWorkspace {
   MatrixX Ki, Gd;
   VectorX gd;
   VectorX u_prev;
+  VectorX zero_v;
   double residual = 0.0;
 };
 
@@ -345,11 +347,14 @@ void NumericalModule::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& 
   // Bias: K q̈ = k with k = −K̇ q̇, from the constraint accelerations at q̈ = 0.
   w.qd.noalias() = s.G * yd;
   for (int k = 0; k < n(); ++k) w.vm[model_v_[k]] = w.qd[k];
+  // One kinematics pass at q̈ = 0 gives every frame's velocity and bias acceleration.
+  w.zero_v.setZero();
+  forwardKinematics(model_, w.data, w.qm, w.vm, w.zero_v);
   int row = 0;
   for (const Cut& c : cuts_) {
-    const Motion ap = frameJacobianTimeVariationTimesVelocity(model_, w.data, w.qm, w.vm, c.pred_frame, ReferenceFrame::WorldAligned);
+    const Motion ap = frameAcceleration(model_, w.data, c.pred_frame, ReferenceFrame::WorldAligned);
     const Motion vp = frameVelocity(model_, w.data, c.pred_frame, ReferenceFrame::WorldAligned);
-    const Motion as = frameJacobianTimeVariationTimesVelocity(model_, w.data, w.qm, w.vm, c.succ_frame, ReferenceFrame::WorldAligned);
+    const Motion as = frameAcceleration(model_, w.data, c.succ_frame, ReferenceFrame::WorldAligned);
     const Motion vs = frameVelocity(model_, w.data, c.succ_frame, ReferenceFrame::WorldAligned);
     const SE3 Tp = framePlacement(model_, w.data, c.pred_frame);
     const SE3 Ts = framePlacement(model_, w.data, c.succ_frame);
