@@ -7,14 +7,16 @@ target_link_libraries(spindle_test_support PUBLIC spindle GTest::gtest)
 target_compile_definitions(spindle_test_support PUBLIC SPINDLE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
                                                        SPINDLE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+find_package(Threads REQUIRED)
+
 function(spindle_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE spindle_test_support GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE spindle_test_support GTest::gtest_main Threads::Threads)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
 endfunction()
 
 # One executable per directory of test sources.
-foreach(suite spatial io algorithms submechanisms hybrid)
+foreach(suite spatial io algorithms submechanisms hybrid threads)
   file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
   if(suite_sources)
     spindle_test(test_${suite} ${suite_sources})
