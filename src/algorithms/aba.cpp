@@ -52,7 +52,7 @@ const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVector
     const int p = model.parent[i];
     const int iv = model.idx_v[i];
     const Matrix6& IA = data.IA[i];
-    if (model.joint_type[i] == JointType::Floating) {
+    if (model.joint_type[i] == JointType::Floating) {  // IA is kept: the third pass needs it
       Matrix6 D = IA;
       D.diagonal() += model.armature.segment<6>(iv);
       Eigen::LLT<Matrix6> llt(D);
@@ -67,18 +67,23 @@ const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVector
       }
       continue;
     }
-    const Vector6 S = data.S[i].toVector();
-    const Vector6 U = IA * S;
-    const double D = S.dot(U) + model.armature[iv];
+    // U = IA S with S = (axis, 0) or (0, axis): three columns of IA, not a 6×6 product.
+    const Vector3& ax = model.axis[i];
+    const bool revolute = model.joint_type[i] == JointType::Revolute;
+    const Vector6 U = revolute ? Vector6(IA.leftCols<3>() * ax) : Vector6(IA.rightCols<3>() * ax);
+    const double D = (revolute ? U.head<3>().dot(ax) : U.tail<3>().dot(ax)) + model.armature[iv];
     if (!(D > 0.0)) throwSingular(model, i, D);
     const double Dinv = 1.0 / D;
     data.U.col(iv) = U;
     data.D_inv[iv] = Dinv;
-    const double u = tau[iv] - S.dot(data.pA[i]);
+    const double u = tau[iv] - (revolute ? data.pA[i].head<3>().dot(ax) : data.pA[i].tail<3>().dot(ax));
     data.u[iv] = u;
     if (p > 0) {
-      const Matrix6 Ia = IA - (Dinv * U) * U.transpose();
-      const Vector6 pa = data.pA[i] + Ia * data.c[i].toVector() + U * (Dinv * u);
+      // IA is not needed after this pass for 1-DOF joints: turn it into Ia in place.
+      Matrix6& Ia = data.IA[i];
+      Ia.noalias() -= (Dinv * U) * U.transpose();
+      Vector6 pa = data.pA[i] + U * (Dinv * u);
+      pa.noalias() += Ia * data.c[i].toVector();
       addTransformedInertia(data.X_parent[i], Ia, data.IA[p]);
       data.pA[p] += data.X_parent[i].act(Force(pa)).toVector();
     }
