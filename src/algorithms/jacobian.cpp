@@ -36,14 +36,7 @@ void frameJacobian(const Model& model, const Data& data, int frame, ReferenceFra
 Motion frameJacobianTimeVariationTimesVelocity(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
                                                int frame, ReferenceFrame ref) {
   // With q̈ = 0 the acceleration recursion yields exactly J̇ q̇.
-  for (int i = 1; i < model.nbodies; ++i) {
-    const int p = model.parent[i];
-    detail::jointPlacement(model, data, i, q);
-    data.oMi[i] = data.oMi[p] * data.X_parent[i];
-    const Motion vj = detail::jointVelocity(model, data, i, v);
-    data.v[i] = data.X_parent[i].actInv(data.v[p]) + vj;
-    data.a[i] = data.X_parent[i].actInv(data.a[p]) + data.v[i].cross(vj);
-  }
+  forwardKinematicsBias(model, data, q, v);
   return frameAcceleration(model, data, frame, ref);
 }
 

@@ -31,6 +31,17 @@ void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVe
   }
 }
 
+void forwardKinematicsBias(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) {
+  for (int i = 1; i < model.nbodies; ++i) {
+    const int p = model.parent[i];
+    detail::jointPlacement(model, data, i, q);
+    data.oMi[i] = data.oMi[p] * data.X_parent[i];
+    const Motion vj = detail::jointVelocity(model, data, i, v);
+    data.v[i] = data.X_parent[i].actInv(data.v[p]) + vj;
+    data.a[i] = data.X_parent[i].actInv(data.a[p]) + data.v[i].cross(vj);
+  }
+}
+
 void updateFramePlacements(const Model& model, Data& data) {
   for (std::size_t k = 0; k < model.frames.size(); ++k)
     data.oMf[k] = data.oMi[model.frames[k].body] * model.frames[k].placement;

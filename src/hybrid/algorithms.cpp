@@ -1,5 +1,6 @@
 #include "spindle/hybrid/algorithms.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "spindle/algorithms/center_of_mass.hpp"
@@ -27,9 +28,14 @@ void factorActuatorJacobians(const HybridModel& hm, HybridData& hd) {
       rc = detail::invertSmall(hd.Gu_normal[i], hd.Gu_normal_inv[i], hd.Gu_work[i]);
       hd.Gu_solve[i].noalias() = hd.Gu_normal_inv[i] * Gu.transpose();
     }
-    if (!(rc > 1e-12))
+    // A relative condition number cannot see a 1×1 G_u go to zero: also compare G_u⁻¹ with the
+    // scale of the module's own G (the lambda's dead centre has G_u → 0 while G stays finite).
+    const double inv_norm = hd.Gu_solve[i].cwiseAbs().colwise().sum().maxCoeff();
+    const double g_scale = std::max(1.0, hd.modules[i].G.cwiseAbs().maxCoeff());
+    if (!(rc > 1e-12) || !(inv_norm * g_scale * 1e-6 < 1.0))
       throw NumericalError(hm.submechanism_file, "module '" + mod.spec().label() + "'",
                            "actuator Jacobian G_u is singular (reciprocal condition " + std::to_string(rc) +
+                               ", |G_u^-1| = " + std::to_string(inv_norm) +
                                "): the actuators cannot hold or move the mechanism here");
   }
 }

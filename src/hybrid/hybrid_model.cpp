@@ -144,7 +144,7 @@ HybridModel loadHybridModel(const std::string& urdf, const std::string& yml, con
     SubmechanismPtr mod;
     const ModuleKind kind = classifyModuleType(s.type);
     if (kind == ModuleKind::FreeFlyer && !add_free_flyer) {
-      mod = std::make_shared<SerialModule>(s);
+      mod = std::make_shared<SerialModule>(s, yml);
     } else if ((kind == ModuleKind::Numerical || kind == ModuleKind::Analytical) && !s.file_path.empty() &&
                !compareModuleGeometry(hm.tree, s, hm.warnings)) {
       if (options.module_urdf_as_given) {

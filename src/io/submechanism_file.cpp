@@ -384,6 +384,7 @@ bool isFreeFlyerModuleType(const std::string& type) { return type == "3T+3R"; }
 
 bool isSerialModuleType(const std::string& type) {
   if (lower(type) == "serial" || type == "5R_overconstrained") return true;
+  if (type == "RRPR") return false;  // the book's lambda mechanism (1-RRPR), although it spells like a chain
   // ^[0-9]*[RP]+$
   std::size_t i = 0;
   while (i < type.size() && std::isdigit(static_cast<unsigned char>(type[i]))) ++i;

@@ -110,8 +110,7 @@ struct NumericalModule::Work final : ModuleWorkspace {
       : data(m), q(VectorX::Zero(n)), qd(VectorX::Zero(n)), phi(VectorX::Zero(rows)), k(VectorX::Zero(rows)),
         qm(m.neutral()), vm(VectorX::Zero(m.nv)), Km(MatrixX::Zero(rows, m.nv)), K(MatrixX::Zero(rows, n)),
         Jp(6, m.nv), Js(6, m.nv), step(VectorX::Zero(std::max(n_dep, n_nonactive))),
-        Ki(MatrixX::Zero(rows, 0)), Gd(MatrixX::Zero(n_dep, 0)), gd(VectorX::Zero(n_dep)), u_prev(VectorX::Zero(n)),
-        zero_v(VectorX::Zero(m.nv)) {
+        Ki(MatrixX::Zero(rows, 0)), Gd(MatrixX::Zero(n_dep, 0)), gd(VectorX::Zero(n_dep)), u_prev(VectorX::Zero(n)) {
     dep.resize(rows, n_dep);
     nonactive.resize(rows, n_nonactive);
   }
@@ -126,7 +125,6 @@ struct NumericalModule::Work final : ModuleWorkspace {
   MatrixX Ki, Gd;
   VectorX gd;
   VectorX u_prev;
-  VectorX zero_v;
   double residual = 0.0;
 };
 
@@ -206,6 +204,14 @@ NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& sour
     evaluate(w, s.q, true);
     MatrixX Kd(rows_, static_cast<Eigen::Index>(dep_idx_.size()));
     for (std::size_t j = 0; j < dep_idx_.size(); ++j) Kd.col(j) = w.K.col(dep_idx_[j]);
+    // An independent joint that no loop constrains cannot drive the actuators (K_i column zero):
+    // the cut joints are on the wrong bodies.
+    for (int j = 0; j < m(); ++j)
+      if (w.K.col(indep_idx_[j]).cwiseAbs().maxCoeff() < 1e-12)
+        throw ModelError(source, who,
+                         "independent joint '" + spec.independent[j] +
+                             "' is in none of the module's loops (its column of the constraint Jacobian is zero); "
+                             "check the cut joints' predecessor and successor bodies");
     Eigen::ColPivHouseholderQR<MatrixX> qr(Kd);
     qr.setThreshold(1e-9);
     const int rank = static_cast<int>(qr.rank());
@@ -305,7 +311,16 @@ void NumericalModule::solveAlongPath(Work& w, const VectorX& q_start, const std:
   // Newton may jump to another assembly mode when the start is far away: take pieces of at most
   // 0.1 (rad or m) in the fixed coordinates from the start, and halve them while a piece fails.
   double span = 0.0;
-  for (std::size_t j = 0; j < fixed_idx.size(); ++j) span = std::max(span, std::abs(to[j] - from[j]));
+  for (std::size_t j = 0; j < fixed_idx.size(); ++j) {
+    if (!std::isfinite(to[j]))
+      throw NumericalError(source_, "module '" + spec().label() + "'", std::string(what) + ": input is not finite");
+    span = std::max(span, std::abs(to[j] - from[j]));
+  }
+  // No mechanism moves 100 rad (or m) in its independent or actuated joints: refuse rather than walk.
+  if (span > 100.0)
+    throw NumericalError(source_, "module '" + spec().label() + "'",
+                         std::string(what) + ": target is " + std::to_string(span) +
+                             " away from the previous solution, outside any workspace");
   const int first = std::max(1, static_cast<int>(std::ceil(span / 0.1)));
   Solve result = Solve::Diverged;
   for (int pieces = first; pieces <= 64 * first; pieces *= 2) {
@@ -348,8 +363,7 @@ void NumericalModule::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& 
   w.qd.noalias() = s.G * yd;
   for (int k = 0; k < n(); ++k) w.vm[model_v_[k]] = w.qd[k];
   // One kinematics pass at q̈ = 0 gives every frame's velocity and bias acceleration.
-  w.zero_v.setZero();
-  forwardKinematics(model_, w.data, w.qm, w.vm, w.zero_v);
+  forwardKinematicsBias(model_, w.data, w.qm, w.vm);
   int row = 0;
   for (const Cut& c : cuts_) {
     const Motion ap = frameAcceleration(model_, w.data, c.pred_frame, ReferenceFrame::WorldAligned);

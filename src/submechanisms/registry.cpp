@@ -8,6 +8,8 @@
 #include "spindle/submechanisms/rrpr.hpp"
 #include "spindle/submechanisms/serial.hpp"
 #include "spindle/submechanisms/sprr2u1.hpp"
+#include "spindle/submechanisms/spu2u1.hpp"
+#include "spindle/submechanisms/transmission.hpp"
 
 namespace spindle {
 
@@ -27,11 +29,11 @@ const std::vector<AnalyticalType>& analyticalTypes() {
   static const std::vector<AnalyticalType> types = {
       {"1-RRPR", {"rrPr", "RRPR", "1-RRPR", "lambda"}, createRrprModule},
       {"2-SPRR+1U", {"2SPRR+1U", "2-SPRR+1U"}, createSprr2u1Module},
-      {"2-SPU+1U", {"2SPU+1U", "2-SPU+1U"}, nullptr},
+      {"2-SPU+1U", {"2SPU+1U", "2-SPU+1U"}, createSpu2u1Module},
       {"2-SU[RRPR]+1U", {"2SURRPR+1U", "2SU[RRPR]+1U", "2-SU[RRPR]+1U", "2SPU+2RSU+1U"}, nullptr},
       {"6-UPS", {"6UPS", "6-UPS"}, nullptr},
       {"3-R[2-SS]", {"3RUS2", "3RUS2_ANKLE", "3-R[2-SS]", "3R2SS", "ACTIVE_ANKLE"}, nullptr},
-      {"TRANSMISSION", {"TRANSMISSION"}, nullptr},
+      {"TRANSMISSION", {"TRANSMISSION"}, createTransmissionModule},
       {"PARALLELOGRAMCHAIN", {"PARALLELOGRAMCHAIN"}, nullptr},
   };
   return types;
@@ -54,6 +56,8 @@ bool isSerialLabel(const std::string& type) {
 }  // namespace
 
 ModuleKind classifyModuleType(const std::string& type) {
+  // Analytical names first: "RRPR" would otherwise read as a serial label.
+  if (findAnalytical(type)) return ModuleKind::Analytical;
   if (isSerialLabel(type)) return ModuleKind::Serial;
   if (type == "3T+3R" || type == "FREEFLYER" || type == "free-flyer") return ModuleKind::FreeFlyer;
   if (type == "NUMERICAL") return ModuleKind::Numerical;
@@ -77,7 +81,7 @@ SubmechanismPtr createSubmechanism(const ModuleSpec& spec, const std::string& so
   const std::string who = "module '" + spec.label() + "'";
   switch (classifyModuleType(spec.type)) {
     case ModuleKind::Serial:
-      return std::make_shared<SerialModule>(spec);
+      return std::make_shared<SerialModule>(spec, source);
     case ModuleKind::FreeFlyer:
       return std::make_shared<FreeFlyerModule>(spec);
     case ModuleKind::Numerical:

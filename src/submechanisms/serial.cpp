@@ -25,15 +25,15 @@ std::vector<int> activeIndices(const ModuleSpec& spec, const std::string& file) 
 int treeSize(const ModuleSpec& s) { return static_cast<int>(s.spanning_tree.size()); }
 }  // namespace
 
-SerialModule::SerialModule(const ModuleSpec& spec)
-    : Submechanism(spec, treeSize(spec), treeSize(spec), treeSize(spec), treeSize(spec), 0, activeIndices(spec, "")) {
+SerialModule::SerialModule(const ModuleSpec& spec, const std::string& source)
+    : Submechanism(spec, treeSize(spec), treeSize(spec), treeSize(spec), treeSize(spec), 0, activeIndices(spec, source)) {
   if (spec.independent.size() != spec.spanning_tree.size())
-    throw ModelError("", "module '" + spec.label() + "'",
+    throw ModelError(source, "module '" + spec.label() + "'",
                      "serial module lists " + std::to_string(spec.independent.size()) + " independent joints for " +
                          std::to_string(spec.spanning_tree.size()) + " spanning-tree joints");
   for (const std::string& y : spec.independent) {
     const int k = indexIn(spec.spanning_tree, y);
-    if (k < 0) throw ModelError("", "module '" + spec.label() + "'", "independent joint '" + y + "' is not in its spanning tree");
+    if (k < 0) throw ModelError(source, "module '" + spec.label() + "'", "independent joint '" + y + "' is not in its spanning tree");
     q_of_y_.push_back(k);
   }
 }

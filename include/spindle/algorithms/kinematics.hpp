@@ -16,6 +16,10 @@ void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVe
 void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
                        ConstVectorRef a);
 
+/// Placements, body twists, and the body accelerations at q̈ = 0 (the velocity-product terms that
+/// give J̇ q̇ of every frame).
+void forwardKinematicsBias(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v);
+
 /// data.oMf from data.oMi (call after forwardKinematics).
 void updateFramePlacements(const Model& model, Data& data);
 /// ⁰T_f of one frame (after forwardKinematics).

@@ -9,7 +9,7 @@ namespace spindle {
 /// A serial chain: q = y up to the order of the lists, G a permutation, g = 0 (book eq. 7.45).
 class SerialModule final : public Submechanism {
  public:
-  explicit SerialModule(const ModuleSpec& spec);
+  explicit SerialModule(const ModuleSpec& spec, const std::string& source_file = "");
   bool isSerial() const override { return true; }
   std::string typeName() const override { return "serial"; }
   ModuleState createState() const override;

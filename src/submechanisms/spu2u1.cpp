@@ -1,0 +1,480 @@
+#include "spindle/submechanisms/spu2u1.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "spindle/algorithms/kinematics.hpp"
+#include "spindle/error.hpp"
+#include "spindle/io/urdf.hpp"
+#include "spindle/submechanisms/numerical.hpp"
+
+namespace spindle {
+
+namespace {
+
+using Vector2 = Eigen::Vector2d;
+using Matrix2 = Eigen::Matrix2d;
+
+constexpr int kJoints = 8;  // the two U joints and three joints per leg
+using VectorQ = Eigen::Matrix<double, kJoints, 1>;
+using MatrixG = Eigen::Matrix<double, kJoints, 2>;
+
+// Below this [× length scale] a distance has collapsed: singular configuration or workspace edge.
+constexpr double kCollapseTolerance = 1e-9;
+
+int indexOf(const std::vector<std::string>& list, const std::string& name) {
+  const auto it = std::find(list.begin(), list.end(), name);
+  return it == list.end() ? -1 : static_cast<int>(it - list.begin());
+}
+
+std::string str(double x) {
+  std::ostringstream o;
+  o.precision(12);
+  o << x;
+  return o.str();
+}
+
+std::string moduleLabel(const ModuleSpec& spec) { return "module '" + spec.label() + "'"; }
+
+Matrix3 rotation(const Vector3& axis, double angle) { return Eigen::AngleAxisd(angle, axis).toRotationMatrix(); }
+
+// Signed angle that turns a onto b about the unit axis n (their components normal to n).
+double angleAbout(const Vector3& n, const Vector3& a, const Vector3& b) {
+  return std::atan2(n.dot(a.cross(b)), a.dot(b) - n.dot(a) * n.dot(b));
+}
+
+Motion revoluteTwist(const Vector3& w, const Vector3& p) { return {w, p.cross(w)}; }
+Vector3 pointVelocity(const Motion& V, const Vector3& p) { return V.v + V.w.cross(p); }
+Vector3 pointAcceleration(const Motion& A, const Motion& V, const Vector3& p) {
+  return A.v + A.w.cross(p) + V.w.cross(pointVelocity(V, p));
+}
+
+// Paden–Kahan subproblem 2: angles with Rot(a1, b1) Rot(a2, b2) l = v for unit axes through the
+// origin and ‖l‖ = ‖v‖; `branch` (±1) picks one of the two solutions. False if v is out of reach.
+bool pointAlong(const Vector3& a1, const Vector3& a2, const Vector3& l, const Vector3& v, double branch, double& b1,
+                double& b2) {
+  const double c12 = a1.dot(a2);
+  const Vector3 w = a1.cross(a2);
+  const double ww = w.squaredNorm();
+  const double u1 = a1.dot(v), u2 = a2.dot(l);
+  const double alpha = (u1 - c12 * u2) / ww, beta = (u2 - c12 * u1) / ww;
+  double gamma2 = (l.squaredNorm() - alpha * alpha - beta * beta - 2.0 * alpha * beta * c12) / ww;
+  const double tiny = kCollapseTolerance * l.squaredNorm();
+  if (gamma2 < -tiny || !std::isfinite(gamma2)) return false;
+  gamma2 = std::max(gamma2, 0.0);
+  const Vector3 z = alpha * a1 + beta * a2 + branch * std::sqrt(gamma2) * w;
+  b2 = angleAbout(a2, l, z);
+  b1 = angleAbout(a1, z, v);
+  return true;
+}
+
+struct LegRoles {
+  int b1 = -1, b2 = -1, act = -1;
+};
+
+}  // namespace
+
+// The platform (link of U₂) in the base frame and the unit twists of U₁ and U₂.
+struct Spu2u1Module::Pose {
+  Matrix3 R;
+  Vector3 p;
+  Motion xi1, xi2;
+};
+
+// One leg for a platform pose (base frame).
+struct Spu2u1Module::LegState {
+  Vector3 k;  // rod end = platform point f
+  double length = 0.0, stroke = 0.0;
+  double b1 = 0.0, b2 = 0.0;
+  Vector3 w1, w2, w3;  // S axes and rod axis
+  Eigen::PartialPivLU<Matrix3> lu;  // of J = [w1 × (k − s), w2 × (k − s), w3]
+};
+
+Spu2u1Module::Pose Spu2u1Module::platformPose(const Vector2& y) const {
+  Pose P;
+  const Matrix3 R1 = X_u1_.R * rotation(a_u1_, y[y_u1_]);
+  const Matrix3 R2j = R1 * X_u2_.R;
+  const Vector3 p2 = X_u1_.p + R1 * X_u2_.p;
+  P.R = R2j * rotation(a_u2_, y[y_u2_]);
+  P.p = p2;
+  P.xi1 = revoluteTwist(X_u1_.R * a_u1_, X_u1_.p);
+  P.xi2 = revoluteTwist(R2j * a_u2_, p2);
+  return P;
+}
+
+const char* Spu2u1Module::solveLeg(const Leg& leg, const Pose& P, LegState& l) const {
+  const double tiny = kCollapseTolerance * length_scale_;
+  l.k = P.R * leg.f + P.p;
+  const Vector3 rod = l.k - leg.s;
+  l.length = rod.norm();
+  // The stroke from ‖o + d a‖ = d_i.
+  const double oa = leg.o.dot(leg.a);
+  const double disc = oa * oa - leg.o.squaredNorm() + l.length * l.length;
+  if (!(disc > tiny * tiny)) return "the rod cannot reach the platform point (below its minimum length)";
+  l.stroke = -oa + leg.stroke_sign * std::sqrt(disc);
+  const Vector3 a2 = leg.R12 * leg.a2;
+  const Vector3 rod_end = leg.R12 * (leg.o + l.stroke * leg.a);
+  if (!pointAlong(leg.a1, a2, rod_end, leg.R1.transpose() * rod, leg.u_branch, l.b1, l.b2))
+    return "the S joint cannot point the rod at the platform point";
+  const Matrix3 R_b1 = leg.R1 * rotation(leg.a1, l.b1);
+  l.w1 = leg.R1 * leg.a1;
+  l.w2 = R_b1 * a2;
+  l.w3 = R_b1 * rotation(a2, l.b2) * leg.R12 * leg.a;
+  Matrix3 J;
+  J << l.w1.cross(rod), l.w2.cross(rod), l.w3;
+  l.lu.compute(J);
+  if (!(std::abs(l.lu.determinant()) > kCollapseTolerance * rod.squaredNorm()))
+    return "the rod is aligned with the first axis of its S joint (singular S joint)";
+  return nullptr;
+}
+
+const char* Spu2u1Module::evaluateActuators(const Vector2& y, Vector2& u, Matrix2* A) const {
+  if (!y.allFinite()) return "y is not finite";
+  const Pose P = platformPose(y);
+  for (int i = 0; i < 2; ++i) {
+    LegState l;
+    if (const char* why = solveLeg(legs_[i], P, l)) return why;
+    u[i] = l.stroke;
+    if (!A) continue;
+    for (int j = 0; j < 2; ++j) {
+      const Motion& xi = j == y_u1_ ? P.xi1 : P.xi2;
+      (*A)(i, j) = l.lu.solve(pointVelocity(xi, l.k))[2];
+    }
+  }
+  return nullptr;
+}
+
+void Spu2u1Module::fail(const std::string& reason) const {
+  throw NumericalError(source_.empty() ? spec().file_path : source_, moduleLabel(spec()), reason);
+}
+
+Vector2 Spu2u1Module::actuated(const Vector2& y) const {
+  Vector2 u;
+  if (const char* why = evaluateActuators(y, u, nullptr))
+    fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
+  return u;
+}
+
+Vector2 Spu2u1Module::rodLengths(const Vector2& y) const {
+  if (!y.allFinite()) fail("y is not finite");
+  const Pose P = platformPose(y);
+  Vector2 d;
+  for (int i = 0; i < 2; ++i) {
+    LegState l;
+    if (const char* why = solveLeg(legs_[i], P, l))
+      fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
+    d[i] = l.length;
+  }
+  return d;
+}
+
+Matrix2 Spu2u1Module::actuatorJacobian(const Vector2& y) const {
+  Vector2 u;
+  Matrix2 A;
+  if (const char* why = evaluateActuators(y, u, &A))
+    fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
+  return A;
+}
+
+// Newton on the closed-form IK, halving steps that leave the workspace or do not reduce the
+// residual.
+const char* Spu2u1Module::solveForward(const Vector2& u, Vector2& y) const {
+  Vector2 uy, u_try;
+  Matrix2 A;
+  if (evaluateActuators(y, uy, &A)) {
+    y.setZero();
+    if (evaluateActuators(y, uy, &A)) return "the reference configuration is outside the workspace";
+  }
+  double res = (u - uy).cwiseAbs().maxCoeff();
+  for (int it = 0; it < options_.max_iterations && res > options_.tolerance; ++it) {
+    const Eigen::PartialPivLU<Matrix2> lu(A);
+    if (!(std::abs(lu.determinant()) > kCollapseTolerance * A.squaredNorm()))
+      return "the actuator Jacobian is singular (actuation singularity)";
+    const Vector2 step = lu.solve(u - uy);
+    bool accepted = false;
+    for (double lambda = 1.0; lambda > 1e-3 && !accepted; lambda *= 0.5) {
+      const Vector2 y_try = y + lambda * step;
+      if (evaluateActuators(y_try, u_try, nullptr)) continue;
+      const double res_try = (u - u_try).cwiseAbs().maxCoeff();
+      if (res_try < res || (lambda == 1.0 && res < 1e3 * options_.tolerance)) {
+        y = y_try;
+        accepted = true;
+      }
+    }
+    if (!accepted) return "Newton's method stalled (u is outside the workspace?)";
+    evaluateActuators(y, uy, &A);
+    res = (u - uy).cwiseAbs().maxCoeff();
+  }
+  if (!(res <= options_.tolerance)) return "Newton's method did not converge (u is outside the workspace?)";
+  return nullptr;
+}
+
+Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_file, const Spu2u1Options& options)
+    : Submechanism(spec, kJoints, kJoints, 2, 2, 2,
+                   [&] {
+                     std::vector<int> idx;
+                     for (const std::string& a : spec.active) idx.push_back(indexOf(spec.spanning_tree, a));
+                     return idx;
+                   }()),
+      source_(source_file),
+      options_(options) {
+  const std::string who = moduleLabel(spec);
+  const std::string& file = spec.file_path;
+  const auto count = [](const std::vector<std::string>& v) { return std::to_string(v.size()); };
+  if (file.empty()) throw ModelError(source_file, who, "a 2-SPU+1U module needs a file_path to its URDF");
+  if (spec.spanning_tree.size() != kJoints)
+    throw ModelError(source_file, who,
+                     "a 2-SPU+1U module has 8 spanning-tree joints (the two U joints and per leg B1, B2, Act), not " +
+                         count(spec.spanning_tree));
+  if (spec.independent.size() != 2)
+    throw ModelError(source_file, who, "a 2-SPU+1U module has two independent joints (the U), not " + count(spec.independent));
+  if (spec.active.size() != 2)
+    throw ModelError(source_file, who, "a 2-SPU+1U module has two active joints (the rods), not " + count(spec.active));
+  for (const std::string& a : spec.active)
+    if (indexOf(spec.spanning_tree, a) < 0)
+      throw ModelError(source_file, who, "active joint '" + a + "' is not in its spanning tree");
+  for (const std::string& y : spec.independent)
+    if (indexOf(spec.spanning_tree, y) < 0)
+      throw ModelError(source_file, who, "independent joint '" + y + "' is not in its spanning tree");
+
+  const Model model = loadUrdf(file);
+  const auto bad = [&](const std::string& reason) { throw ModelError(file, who, reason + "; not a 2-SPU+1U"); };
+  const auto misfit = [&](const std::string& reason) { throw NotClosedForm(file, who, reason); };
+  for (const std::string& j : spec.spanning_tree)
+    if (std::none_of(model.joint_name.begin(), model.joint_name.end(), [&](const std::string& n) { return n == j; }))
+      bad("joint '" + j + "' is not in the URDF");
+  const auto coord = [&](int body) { return body <= 0 ? -1 : indexOf(spec.spanning_tree, model.joint_name[body]); };
+  const auto revolute = [&](int body) { return model.joint_type[body] == JointType::Revolute; };
+  const auto inModule = [&](int body) { return coord(body) >= 0; };
+
+  // The central U: the independent joint whose parent is outside the module carries the other.
+  const int j0 = model.jointIndex(spec.independent[0]), j1 = model.jointIndex(spec.independent[1]);
+  const int u1 = coord(model.parent[j0]) < 0 ? j0 : j1, u2 = u1 == j0 ? j1 : j0;
+  const int base = model.parent[u1];
+  if (coord(base) >= 0 || model.parent[u2] != u1)
+    bad("the independent joints '" + spec.independent[0] + "' and '" + spec.independent[1] +
+        "' must form a chain from the module's base link");
+  if (!revolute(u1) || !revolute(u2)) bad("the U joints must be revolute");
+  y_u1_ = u1 == j0 ? 0 : 1;
+  y_u2_ = 1 - y_u1_;
+  i_u1_ = coord(u1);
+  i_u2_ = coord(u2);
+  X_u1_ = model.joint_placement[u1];
+  X_u2_ = model.joint_placement[u2];
+  a_u1_ = model.axis[u1];
+  a_u2_ = model.axis[u2];
+  base_link_ = model.body_name[base];
+  platform_link_ = model.body_name[u2];
+  for (int b : model.children[u1])
+    if (b != u2 && inModule(b)) bad("'" + model.joint_name[b] + "' hangs from the link of U joint '" + model.joint_name[u1] + "'");
+  for (int b : model.children[u2])
+    if (inModule(b)) bad("'" + model.joint_name[b] + "' hangs from the platform; the legs end in spherical cut joints");
+
+  std::vector<LegRoles> chains;
+  for (int b : model.children[base]) {
+    if (b == u1 || !inModule(b)) continue;
+    LegRoles c;
+    c.b1 = b;
+    const auto moduleChildren = [&](int body) {
+      std::vector<int> out;
+      for (int k : model.children[body])
+        if (inModule(k)) out.push_back(k);
+      return out;
+    };
+    const std::vector<int> k1 = moduleChildren(b);
+    if (!revolute(b) || k1.size() != 1) bad("'" + model.joint_name[b] + "' must be a revolute with one child joint (B_i1)");
+    c.b2 = k1[0];
+    const std::vector<int> k2 = moduleChildren(c.b2);
+    if (!revolute(c.b2) || k2.size() != 1)
+      bad("'" + model.joint_name[c.b2] + "' must be a revolute with one child joint (B_i2)");
+    c.act = k2[0];
+    if (model.joint_type[c.act] != JointType::Prismatic || !moduleChildren(c.act).empty())
+      bad("'" + model.joint_name[c.act] + "' must be a prismatic rod ending the leg (Act_i)");
+    chains.push_back(c);
+  }
+  if (chains.size() != 2) bad("the base link must carry exactly two legs B_i1-B_i2-Act_i besides the U");
+
+  Data data(model);
+  forwardKinematics(model, data, model.neutral());
+  const SE3 base_inv = data.oMi[base].inverse();
+  for (SE3& T : data.oMi) T = base_inv * T;
+  const SE3& T_p0 = data.oMi[u2];
+
+  length_scale_ = 0.0;
+  for (const LegRoles& c : chains) length_scale_ = std::max(length_scale_, (data.oMi[c.act].p - data.oMi[c.b1].p).norm());
+  if (!(length_scale_ > 0.0)) bad("the rods have zero length at q = 0");
+  if ((X_u1_.R * a_u1_).cross(X_u1_.R * X_u2_.R * a_u2_).norm() < 1e-6) bad("the two U axes are parallel");
+
+  for (int i = 0; i < 2; ++i) {
+    const int act = model.jointIndex(spec.active[i]);
+    const auto chain = std::find_if(chains.begin(), chains.end(), [&](const LegRoles& c) { return c.act == act; });
+    if (chain == chains.end()) bad("active joint '" + spec.active[i] + "' is not the rod of a leg");
+    Leg& leg = legs_[i];
+    const int b1 = chain->b1, b2 = chain->b2;
+    leg.iB1 = coord(b1);
+    leg.iB2 = coord(b2);
+    leg.iAct = coord(act);
+    const SE3& X1 = model.joint_placement[b1];
+    const SE3& X12 = model.joint_placement[b2];
+    if (X12.p.norm() > kCollapseTolerance * length_scale_)
+      misfit("'" + model.joint_name[b1] + "' and '" + model.joint_name[b2] + "' do not share their origin (" +
+             str(X12.p.norm()) + " m apart): no spherical joint at the base");
+    leg.s = X1.p;
+    leg.R1 = X1.R;
+    leg.a1 = model.axis[b1];
+    leg.R12 = X12.R;
+    leg.a2 = model.axis[b2];
+    if (leg.a1.cross(leg.R12 * leg.a2).norm() < 1e-6)
+      misfit("'" + model.joint_name[b1] + "' and '" + model.joint_name[b2] + "' have parallel axes");
+    leg.o = model.joint_placement[act].p;
+    leg.a = model.joint_placement[act].R * model.axis[act];
+    const double oa = leg.o.dot(leg.a);
+    if (std::abs(oa) < 0.5 * leg.o.norm())
+      misfit("the rod '" + spec.active[i] + "' does not point away from its S joint");
+    leg.stroke_sign = oa > 0.0 ? 1.0 : -1.0;
+    // The rod end at q = 0 is a point of the platform.
+    leg.f = T_p0.inverse().act(data.oMi[act].p);
+    const Vector3 l0 = leg.R12 * leg.o;
+    const Vector3 w = leg.a1.cross(leg.R12 * leg.a2);
+    const double side = w.dot(l0) / (w.norm() * l0.norm());
+    if (std::abs(side) < 1e-6) misfit("the S joint of rod '" + spec.active[i] + "' is singular at q = 0");
+    leg.u_branch = side > 0.0 ? 1.0 : -1.0;
+  }
+
+  // The reference configuration must close at q = 0 and be no actuation singularity.
+  ModuleState s0 = Submechanism::createState();
+  const Vector2 zero = Vector2::Zero();
+  try {
+    closeAt(zero, zero, s0);
+  } catch (const NumericalError& e) {
+    misfit(std::string("y = 0 is outside the workspace: ") + e.reason());
+  }
+  if (s0.q.cwiseAbs().maxCoeff() > 1e-9)
+    misfit("the closed form does not reproduce q = 0 at y = 0 (off by " + str(s0.q.cwiseAbs().maxCoeff()) + ")");
+  const Matrix2 A0 = s0.Gu;
+  const Eigen::JacobiSVD<Matrix2> svd(A0);
+  if (!(svd.singularValues()[1] > 1e-6 * svd.singularValues()[0]))
+    bad("the rods do not determine the platform at q = 0 (singular actuator Jacobian): do the rods end on link '" +
+        platform_link_ + "'?");
+}
+
+ModuleState Spu2u1Module::createState() const {
+  ModuleState s = Submechanism::createState();
+  const Vector2 zero = Vector2::Zero();
+  closeAt(zero, zero, s);
+  return s;
+}
+
+void Spu2u1Module::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const {
+  if (y.size() != 2 || yd.size() != 2) fail("closure needs y and ẏ of size 2");
+  const Vector2 y2 = y, yd2 = yd;
+  closeAt(y2, yd2, s);
+}
+
+void Spu2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s) const {
+  if (!y.allFinite() || !yd.allFinite()) fail("y or ẏ is not finite");
+  const Pose P = platformPose(y);
+  const Motion V_P = yd[y_u1_] * P.xi1 + yd[y_u2_] * P.xi2;
+  // The platform's acceleration at ÿ = 0: the U₂ screw turns with the U₁ link.
+  const Motion A_P = (yd[y_u1_] * yd[y_u2_]) * P.xi1.cross(P.xi2);
+
+  VectorQ q = VectorQ::Zero(), g = VectorQ::Zero();
+  MatrixG G = MatrixG::Zero();
+  q[i_u1_] = y[y_u1_];
+  q[i_u2_] = y[y_u2_];
+  G(i_u1_, y_u1_) = 1.0;
+  G(i_u2_, y_u2_) = 1.0;
+
+  for (const Leg& leg : legs_) {
+    LegState l;
+    if (const char* why = solveLeg(leg, P, l))
+      fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
+    q[leg.iB1] = l.b1;
+    q[leg.iB2] = l.b2;
+    q[leg.iAct] = l.stroke;
+    for (int j = 0; j < 2; ++j) {
+      const Vector3 x = l.lu.solve(pointVelocity(j == y_u1_ ? P.xi1 : P.xi2, l.k));
+      G(leg.iB1, j) = x[0];
+      G(leg.iB2, j) = x[1];
+      G(leg.iAct, j) = x[2];
+    }
+    // g: k̈ of the rod (J ẍ + bias) equals the platform point's acceleration at ÿ = 0.
+    const Vector3 v_k = pointVelocity(V_P, l.k);
+    const Vector3 x = l.lu.solve(v_k);
+    const Motion xi1 = revoluteTwist(l.w1, leg.s), xi2 = revoluteTwist(l.w2, leg.s), xi3(Vector3::Zero(), l.w3);
+    const Motion V1 = x[0] * xi1, V2 = V1 + x[1] * xi2, V_A = V2 + x[2] * xi3;
+    const Motion bias = x[1] * V1.cross(xi2) + x[2] * V2.cross(xi3);
+    const Vector3 acc = l.lu.solve(pointAcceleration(A_P, V_P, l.k) - pointVelocity(bias, l.k) - V_A.w.cross(v_k));
+    g[leg.iB1] = acc[0];
+    g[leg.iB2] = acc[1];
+    g[leg.iAct] = acc[2];
+  }
+
+  s.y = y;
+  s.q = q;
+  s.G = G;
+  s.g = g;
+  updateActuatorJacobian(s);
+}
+
+void Spu2u1Module::independentFromActuated(ConstVectorRef u, ModuleState& s) const {
+  if (u.size() != 2) fail("independentFromActuated needs u of size 2");
+  const Vector2 u2 = u;
+  if (!u2.allFinite()) fail("actuator values u are not finite");
+  Vector2 y = s.y.size() == 2 && s.y.allFinite() ? Vector2(s.y) : Vector2::Zero();
+  if (const char* why = solveForward(u2, y))
+    fail("actuator values u = (" + str(u2[0]) + ", " + str(u2[1]) + ") m: " + why);
+  const Vector2 zero = Vector2::Zero();
+  closeAt(y, zero, s);
+}
+
+namespace {
+
+// The module as NUMERICAL: a spherical cut joint at each rod end (the origin of the Act_i child
+// link), constraining its three translations relative to the platform link.
+SubmechanismPtr numericalSpu(const ModuleSpec& spec, const std::string& source_file, const std::string& why) {
+  const Model model = loadUrdf(spec.file_path);
+  const int j0 = model.jointIndex(spec.independent[0]), j1 = model.jointIndex(spec.independent[1]);
+  const int platform = model.parent[j1] == j0 ? j1 : j0;
+  ModuleSpec num = spec;
+  num.type = "NUMERICAL";
+  num.loop_constraints.clear();
+  for (const std::string& a : spec.active) {
+    LoopConstraintSpec lc;
+    lc.cut_joint = a + "_rod_end";
+    lc.predecessor_body = model.body_name[model.jointIndex(a)];
+    lc.successor_body = model.body_name[platform];
+    for (int k = 0; k < 3; ++k) {
+      ConstraintAxis ax;
+      ax.name = std::string("translation ") + "xyz"[k];
+      ax.axis[3 + k] = 1.0;
+      lc.axes.push_back(ax);
+    }
+    num.loop_constraints.push_back(lc);
+  }
+  const bool is_tree = model.nv > static_cast<int>(spec.spanning_tree.size());
+  std::string tree_file;
+  if (is_tree) {
+    tree_file = spec.file_path;
+    num.file_path.clear();
+  }
+  auto mod = std::make_shared<NumericalModule>(num, source_file, tree_file);
+  mod->addNote(moduleLabel(spec) + ": " + why +
+               "; closed numerically with spherical cut joints (three translations) at the rod ends instead");
+  return mod;
+}
+
+}  // namespace
+
+SubmechanismPtr createSpu2u1Module(const ModuleSpec& spec, const std::string& source_file) {
+  try {
+    return std::make_shared<Spu2u1Module>(spec, source_file);
+  } catch (const Spu2u1Module::NotClosedForm& e) {
+    return numericalSpu(spec, source_file, e.reason());
+  }
+}
+
+}  // namespace spindle

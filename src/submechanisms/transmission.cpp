@@ -1,0 +1,208 @@
+#include "spindle/submechanisms/transmission.hpp"
+
+#include <tinyxml.h>
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "spindle/error.hpp"
+#include "spindle/io/urdf.hpp"
+
+namespace spindle {
+
+namespace {
+
+int indexOf(const std::vector<std::string>& list, const std::string& name) {
+  const auto it = std::find(list.begin(), list.end(), name);
+  return it == list.end() ? -1 : static_cast<int>(it - list.begin());
+}
+
+std::string moduleLabel(const ModuleSpec& spec) { return "module '" + spec.label() + "'"; }
+
+// One dependence q_joint += multiplier · q_on + offset.
+struct Term {
+  std::string on;
+  double multiplier = 1.0, offset = 0.0;
+};
+
+double number(const TiXmlElement* e, const char* name, double fallback, const std::string& file,
+              const std::string& where) {
+  const char* v = e->Attribute(name);
+  if (!v) return fallback;
+  std::istringstream in(v);
+  double x = 0.0;
+  in >> x;
+  if (in.fail() || !(in >> std::ws).eof() || !std::isfinite(x))
+    throw ParseError(file, where, std::string("attribute ") + name + " = '" + v + "' is not a finite number");
+  return x;
+}
+
+void collectTransmissions(const TiXmlElement* e, std::vector<const TiXmlElement*>& out) {
+  for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (std::string(c->Value()) == "transmission")
+      out.push_back(c);
+    else
+      collectTransmissions(c, out);
+  }
+}
+
+}  // namespace
+
+TransmissionModule::TransmissionModule(const ModuleSpec& spec, const std::string& source_file)
+    : Submechanism(spec, static_cast<int>(spec.spanning_tree.size()), static_cast<int>(spec.spanning_tree.size()),
+                   static_cast<int>(spec.independent.size()), static_cast<int>(spec.independent.size()), 0,
+                   [&] {
+                     std::vector<int> idx;
+                     for (const std::string& a : spec.active) idx.push_back(indexOf(spec.spanning_tree, a));
+                     return idx;
+                   }()),
+      source_(source_file) {
+  const std::string who = moduleLabel(spec);
+  const std::string& file = spec.file_path;
+  if (file.empty()) throw ModelError(source_file, who, "a TRANSMISSION module needs a file_path to its URDF");
+  if (spec.independent.empty()) throw ModelError(source_file, who, "a TRANSMISSION module needs independent joints");
+  for (const std::string& a : spec.active)
+    if (indexOf(spec.spanning_tree, a) < 0)
+      throw ModelError(source_file, who, "active joint '" + a + "' is not in its spanning tree");
+  for (const std::string& y : spec.independent)
+    if (indexOf(spec.spanning_tree, y) < 0)
+      throw ModelError(source_file, who, "independent joint '" + y + "' is not in its spanning tree");
+
+  // Every module joint must be a 1-DOF joint of the URDF.
+  const Model model = loadUrdf(file);
+  for (const std::string& j : spec.spanning_tree) {
+    const auto it = std::find(model.joint_name.begin(), model.joint_name.end(), j);
+    if (it == model.joint_name.end()) throw ModelError(file, who, "joint '" + j + "' is not a movable joint of the URDF");
+    if (model.joint_type[it - model.joint_name.begin()] == JointType::Floating)
+      throw ModelError(file, who, "joint '" + j + "' is floating; a transmission couples 1-DOF joints");
+  }
+
+  // The couplings: <transmission> elements (urdfdom does not keep them) and mimic tags.
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  TiXmlDocument doc;
+  doc.Parse(text.str().c_str());
+  if (doc.Error())
+    throw ParseError(file, "line " + std::to_string(doc.ErrorRow()), std::string("malformed XML: ") + doc.ErrorDesc());
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) throw ParseError(file, "<robot>", "no <robot> root element");
+
+  std::map<std::string, std::vector<Term>> from_transmission, from_mimic;
+  std::vector<const TiXmlElement*> transmissions;
+  collectTransmissions(robot, transmissions);
+  for (const TiXmlElement* t : transmissions) {
+    const std::string tname = t->Attribute("name") ? t->Attribute("name") : "";
+    for (const TiXmlElement* j = t->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+      const char* jn = j->Attribute("name");
+      if (!jn) throw ParseError(file, "<transmission name=\"" + tname + "\">", "a <joint> without a name");
+      const std::string where = "<transmission name=\"" + tname + "\"> joint '" + jn + "'";
+      for (const TiXmlElement* d = j->FirstChildElement("depends_on"); d; d = d->NextSiblingElement("depends_on")) {
+        const char* on = d->Attribute("joint");
+        if (!on) throw ParseError(file, where, "<depends_on> without a joint attribute");
+        from_transmission[jn].push_back(
+            {on, number(d, "multiplier", 1.0, file, where), number(d, "offset", 0.0, file, where)});
+      }
+    }
+  }
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* mimic = j->FirstChildElement("mimic");
+    const char* jn = j->Attribute("name");
+    if (!mimic || !jn) continue;
+    const std::string where = std::string("joint '") + jn + "' <mimic>";
+    const char* on = mimic->Attribute("joint");
+    if (!on) throw ParseError(file, where, "no joint attribute");
+    from_mimic[jn].push_back({on, number(mimic, "multiplier", 1.0, file, where), number(mimic, "offset", 0.0, file, where)});
+  }
+
+  const int nn = n(), mm = m();
+  G_ = MatrixX::Zero(nn, mm);
+  offset_ = VectorX::Zero(nn);
+  for (int i = 0; i < nn; ++i) {
+    const std::string& j = spec.spanning_tree[i];
+    const int yi = indexOf(spec.independent, j);
+    if (yi >= 0) {
+      if (from_transmission.count(j) || from_mimic.count(j))
+        notes_.push_back(who + ": independent joint '" + j + "' also has a coupling in " + file + "; it is ignored");
+      G_(i, yi) = 1.0;
+      continue;
+    }
+    const auto t = from_transmission.find(j);
+    const auto mi = from_mimic.find(j);
+    const std::vector<Term>* terms = t != from_transmission.end() ? &t->second : mi != from_mimic.end() ? &mi->second : nullptr;
+    if (!terms)
+      throw ModelError(file, who,
+                       "joint '" + j + "' is neither independent nor coupled (no <transmission> <joint name=\"" + j +
+                           "\"> with <depends_on> and no <mimic>)");
+    for (const Term& term : *terms) {
+      const int on = indexOf(spec.independent, term.on);
+      if (on < 0)
+        throw ModelError(file, who, "joint '" + j + "' depends on '" + term.on + "', which is not an independent joint of the module");
+      G_(i, on) += term.multiplier;
+      offset_[i] += term.offset;
+    }
+  }
+
+  // Forward map: the actuators must determine y.
+  const int pp = p();
+  MatrixX Gu(pp, mm);
+  offset_u_.resize(pp);
+  for (int r = 0; r < pp; ++r) {
+    Gu.row(r) = G_.row(activeIndex()[r]);
+    offset_u_[r] = offset_[activeIndex()[r]];
+  }
+  if (pp < mm) throw ModelError(file, who, "fewer actuators than independent joints: u cannot determine y");
+  const Eigen::JacobiSVD<MatrixX> svd(Gu, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const auto& sv = svd.singularValues();
+  if (!(sv[mm - 1] > 1e-12 * std::max(1.0, sv[0])))
+    throw ModelError(file, who, "the actuated rows of the transmission are rank deficient: u does not determine y");
+  Gu_pinv_ = svd.solve(MatrixX::Identity(pp, pp));
+  if (pp > mm && !spec.redundant_actuation)
+    notes_.push_back(who + ": " + std::to_string(pp) + " actuators for " + std::to_string(mm) +
+                     " independent joints; the forward map is the least-squares solution");
+}
+
+ModuleState TransmissionModule::createState() const {
+  ModuleState s = Submechanism::createState();
+  s.q = offset_;
+  s.G = G_;
+  updateActuatorJacobian(s);
+  return s;
+}
+
+void TransmissionModule::fail(const std::string& reason) const {
+  throw NumericalError(source_.empty() ? spec().file_path : source_, moduleLabel(spec()), reason);
+}
+
+void TransmissionModule::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const {
+  if (y.size() != m() || yd.size() != m()) fail("closure needs y and ẏ of size " + std::to_string(m()));
+  if (!y.allFinite() || !yd.allFinite()) fail("y or ẏ is not finite");
+  s.y = y;
+  s.q.noalias() = G_ * y;
+  s.q += offset_;
+  s.G = G_;
+  s.g.setZero();
+  updateActuatorJacobian(s);
+}
+
+void TransmissionModule::independentFromActuated(ConstVectorRef u, ModuleState& s) const {
+  if (u.size() != p()) fail("independentFromActuated needs u of size " + std::to_string(p()));
+  if (!u.allFinite()) fail("actuator values u are not finite");
+  s.y.noalias() = Gu_pinv_ * u;
+  s.y.noalias() -= Gu_pinv_ * offset_u_;
+  s.q.noalias() = G_ * s.y;
+  s.q += offset_;
+  s.G = G_;
+  s.g.setZero();
+  updateActuatorJacobian(s);
+}
+
+SubmechanismPtr createTransmissionModule(const ModuleSpec& spec, const std::string& source_file) {
+  return std::make_shared<TransmissionModule>(spec, source_file);
+}
+
+}  // namespace spindle

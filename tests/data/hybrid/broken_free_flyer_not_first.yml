@@ -1,0 +1,27 @@
+# Broken on purpose (tests/hybrid/test_hybrid_errors.cpp), against lambda_on_yaw.urdf:
+# A free-flyer module (3T+3R) after the first module.
+submechanisms:
+- name: yaw_joint
+  type: R
+  jointnames_spanningtree: [yaw]
+  jointnames_independent: [yaw]
+  jointnames_active: [yaw]
+
+- name: lambda
+  type: NUMERICAL
+  jointnames_spanningtree: [crank, cylinder, piston]
+  jointnames_independent: [crank]
+  jointnames_active: [piston]
+  loop_constraints:
+  - cut_joint: piston_end
+    predecessor_body: rod_link
+    successor_body: crank_link
+    constraint_axes:
+    - {name: loopTX, axis: [0, 0, 0, 1, 0, 0]}
+    - {name: loopTZ, axis: [0, 0, 0, 0, 0, 1]}
+
+- name: floating_base
+  type: 3T+3R
+  jointnames_spanningtree: [X, Y, Z, RX, RY, RZ]
+  jointnames_independent: [X, Y, Z, RX, RY, RZ]
+  jointnames_active: []

@@ -1,0 +1,15 @@
+# Broken on purpose (tests/hybrid/test_hybrid_errors.cpp), against lambda_on_yaw.urdf:
+# A known type that spindle does not implement analytically (the Stewart platform 6UPS).
+submechanisms:
+- name: yaw_joint
+  type: R
+  jointnames_spanningtree: [yaw]
+  jointnames_independent: [yaw]
+  jointnames_active: [yaw]
+
+- name: lambda
+  type: 6UPS
+  file_path: lambda_on_yaw.urdf
+  jointnames_spanningtree: [crank, cylinder, piston]
+  jointnames_independent: [crank]
+  jointnames_active: [piston]
