@@ -145,3 +145,36 @@ TEST(CliHybridCheck, FileThatDoesNotLoadIsOneProblem) {
 
 }  // namespace
 }  // namespace spindle::test
+
+namespace spindle::test {
+namespace {
+
+// Book Table 18.1 with the published models: the RH5 leg and both legs as printed (the legs with
+// the free flyer of rh5_legs_hybrid.yml add 6 to n and m); the full RH5 of arc-opt-wbc is a later
+// version than the book's (83/38/32 with its free flyer against the printed 71/29/29), with the same
+// 14 loops.
+TEST(CliHybridInfo, Table18_1SizesOfThePublishedRh5Models) {
+  struct Row {
+    const char* urdf;
+    const char* yml;
+    int n, m, p, loops;
+  };
+  const Row rows[] = {
+      {"dfki-hyrodyn/robot/leg/urdf/leg.urdf", "arc-opt-wbc/models/rh5/hyrodyn/rh5_single_leg_hybrid.yml", 18, 6, 6, 4},
+      {"arc-opt-wbc/models/rh5/urdf/rh5_legs_hybrid.urdf", "arc-opt-wbc/models/rh5/hyrodyn/rh5_legs_hybrid.yml", 36 + 6,
+       12 + 6, 12, 8},
+      {"arc-opt-wbc/models/rh5/urdf/rh5_hybrid.urdf", "arc-opt-wbc/models/rh5/hyrodyn/rh5_hybrid.yml", 83, 38, 32, 14},
+  };
+  for (const Row& row : rows) {
+    const CliResult r = runCli({"info", modelPath(row.urdf), modelPath(row.yml), "--json"});
+    ASSERT_EQ(r.status, 0) << row.yml << ": " << r.err;
+    const JsonValue v = parseJson(r.out);
+    EXPECT_EQ(v["n"].num(), row.n) << row.yml;
+    EXPECT_EQ(v["m"].num(), row.m) << row.yml;
+    EXPECT_EQ(v["p"].num(), row.p) << row.yml;
+    EXPECT_EQ(v["loops"].num(), row.loops) << row.yml;
+  }
+}
+
+}  // namespace
+}  // namespace spindle::test
