@@ -71,6 +71,9 @@ void loadCases() {
   // The head actuators are massless in the published tree; a small rotor inertia keeps ABA regular.
   for (const char* j : {"Head_Act1", "Head_Act2", "Head_Act3"}) full.armature[full.idx_v[full.jointIndex(j)]] = 1e-4;
   cases().push_back(makeCase("rh5_full_ff", std::move(full), "ARWrist_FT"));
+  // The serial RH5 (parallel modules replaced by their independent joints): 32 joints + free flyer,
+  // the size of the 34-DOF humanoids the published RBDL/Pinocchio timings use.
+  cases().push_back(makeCase("rh5_serial_ff", loadUrdf(modelPath(base + "rh5/urdf/rh5.urdf"), fb), "ARWrist_FT"));
 }
 
 void BM_FK_q(benchmark::State& state, Case* c) {
