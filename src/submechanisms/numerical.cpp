@@ -1,5 +1,7 @@
 #include "spindle/submechanisms/numerical.hpp"
 
+#include "module_geometry.hpp"
+
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <algorithm>
@@ -14,10 +16,8 @@ namespace spindle {
 
 namespace {
 
-int indexOf(const std::vector<std::string>& list, const std::string& name) {
-  const auto it = std::find(list.begin(), list.end(), name);
-  return it == list.end() ? -1 : static_cast<int>(it - list.begin());
-}
+using detail::indexOf;
+
 
 std::vector<int> activeOf(const ModuleSpec& spec) {
   std::vector<int> idx;

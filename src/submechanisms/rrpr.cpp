@@ -1,5 +1,7 @@
 #include "spindle/submechanisms/rrpr.hpp"
 
+#include "module_geometry.hpp"
+
 #include "spindle/submechanisms/numerical.hpp"
 
 #include <algorithm>
@@ -14,6 +16,10 @@ namespace spindle {
 
 namespace {
 
+using detail::indexOf;
+using detail::str;
+using detail::moduleLabel;
+
 using Vector2 = Eigen::Vector2d;
 
 // The published module URDFs give angles to five digits, so their "parallel" axes differ by a few
@@ -25,24 +31,13 @@ constexpr double kCollapseTolerance = 1e-9;
 // crank and the actuator are collinear) and u no longer determines ẏ.
 constexpr double kFoldTolerance = 1e-9;
 
-int indexOf(const std::vector<std::string>& list, const std::string& name) {
-  const auto it = std::find(list.begin(), list.end(), name);
-  return it == list.end() ? -1 : static_cast<int>(it - list.begin());
-}
 
 double cross2(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Into [−π, π].
 double wrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
-std::string str(double x) {
-  std::ostringstream o;
-  o.precision(12);
-  o << x;
-  return o.str();
-}
 
-std::string moduleLabel(const ModuleSpec& spec) { return "module '" + spec.label() + "'"; }
 
 struct Roles {
   int crank, passive, actuator;

@@ -1,5 +1,7 @@
 #include "spindle/submechanisms/serial.hpp"
 
+#include "module_geometry.hpp"
+
 #include <algorithm>
 
 #include "spindle/error.hpp"
@@ -7,10 +9,7 @@
 namespace spindle {
 
 namespace {
-int indexIn(const std::vector<std::string>& list, const std::string& name) {
-  const auto it = std::find(list.begin(), list.end(), name);
-  return it == list.end() ? -1 : static_cast<int>(it - list.begin());
-}
+int indexIn(const std::vector<std::string>& list, const std::string& name) { return detail::indexOf(list, name); }
 
 std::vector<int> activeIndices(const ModuleSpec& spec, const std::string& file) {
   std::vector<int> idx;

@@ -1,5 +1,7 @@
 #include "spindle/submechanisms/spu2u1.hpp"
 
+#include "module_geometry.hpp"
+
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -15,6 +17,16 @@ namespace spindle {
 
 namespace {
 
+using detail::indexOf;
+using detail::str;
+using detail::moduleLabel;
+using detail::rotation;
+using detail::angleAbout;
+using detail::revoluteTwist;
+using detail::pointVelocity;
+using detail::pointAcceleration;
+using detail::pointAlong;
+
 using Vector2 = Eigen::Vector2d;
 using Matrix2 = Eigen::Matrix2d;
 
@@ -25,51 +37,12 @@ using MatrixG = Eigen::Matrix<double, kJoints, 2>;
 // Below this [× length scale] a distance has collapsed: singular configuration or workspace edge.
 constexpr double kCollapseTolerance = 1e-9;
 
-int indexOf(const std::vector<std::string>& list, const std::string& name) {
-  const auto it = std::find(list.begin(), list.end(), name);
-  return it == list.end() ? -1 : static_cast<int>(it - list.begin());
-}
 
-std::string str(double x) {
-  std::ostringstream o;
-  o.precision(12);
-  o << x;
-  return o.str();
-}
 
-std::string moduleLabel(const ModuleSpec& spec) { return "module '" + spec.label() + "'"; }
 
-Matrix3 rotation(const Vector3& axis, double angle) { return Eigen::AngleAxisd(angle, axis).toRotationMatrix(); }
 
-// Signed angle that turns a onto b about the unit axis n (their components normal to n).
-double angleAbout(const Vector3& n, const Vector3& a, const Vector3& b) {
-  return std::atan2(n.dot(a.cross(b)), a.dot(b) - n.dot(a) * n.dot(b));
-}
 
-Motion revoluteTwist(const Vector3& w, const Vector3& p) { return {w, p.cross(w)}; }
-Vector3 pointVelocity(const Motion& V, const Vector3& p) { return V.v + V.w.cross(p); }
-Vector3 pointAcceleration(const Motion& A, const Motion& V, const Vector3& p) {
-  return A.v + A.w.cross(p) + V.w.cross(pointVelocity(V, p));
-}
 
-// Paden–Kahan subproblem 2: angles with Rot(a1, b1) Rot(a2, b2) l = v for unit axes through the
-// origin and ‖l‖ = ‖v‖; `branch` (±1) picks one of the two solutions. False if v is out of reach.
-bool pointAlong(const Vector3& a1, const Vector3& a2, const Vector3& l, const Vector3& v, double branch, double& b1,
-                double& b2) {
-  const double c12 = a1.dot(a2);
-  const Vector3 w = a1.cross(a2);
-  const double ww = w.squaredNorm();
-  const double u1 = a1.dot(v), u2 = a2.dot(l);
-  const double alpha = (u1 - c12 * u2) / ww, beta = (u2 - c12 * u1) / ww;
-  double gamma2 = (l.squaredNorm() - alpha * alpha - beta * beta - 2.0 * alpha * beta * c12) / ww;
-  const double tiny = kCollapseTolerance * l.squaredNorm();
-  if (gamma2 < -tiny || !std::isfinite(gamma2)) return false;
-  gamma2 = std::max(gamma2, 0.0);
-  const Vector3 z = alpha * a1 + beta * a2 + branch * std::sqrt(gamma2) * w;
-  b2 = angleAbout(a2, l, z);
-  b1 = angleAbout(a1, z, v);
-  return true;
-}
 
 struct LegRoles {
   int b1 = -1, b2 = -1, act = -1;

@@ -1,5 +1,7 @@
 #include "spindle/submechanisms/transmission.hpp"
 
+#include "module_geometry.hpp"
+
 #include <tinyxml.h>
 
 #include <Eigen/SVD>
@@ -16,12 +18,10 @@ namespace spindle {
 
 namespace {
 
-int indexOf(const std::vector<std::string>& list, const std::string& name) {
-  const auto it = std::find(list.begin(), list.end(), name);
-  return it == list.end() ? -1 : static_cast<int>(it - list.begin());
-}
+using detail::indexOf;
+using detail::moduleLabel;
 
-std::string moduleLabel(const ModuleSpec& spec) { return "module '" + spec.label() + "'"; }
+
 
 // One dependence q_joint += multiplier · q_on + offset.
 struct Term {
