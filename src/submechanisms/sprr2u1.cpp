@@ -1,5 +1,6 @@
 #include "spindle/submechanisms/sprr2u1.hpp"
 
+#include "damped_newton.hpp"
 #include "module_geometry.hpp"
 
 #include <Eigen/LU>
@@ -229,39 +230,10 @@ double Sprr2u1Module::inverseConditionNumber(const Vector2& y) const {
   return sv[1] / sv[0];
 }
 
-// Newton on the closed-form IK, halving steps that leave the workspace or do not reduce the
-// residual: near the workspace edge a full step can jump to where the IK has no nearest point.
 const char* Sprr2u1Module::solveForward(const Vector2& u, Vector2& y, int max_iterations) const {
-  Vector2 uy, u_try;
-  Matrix2 A;
-  // A warm start outside the workspace (a state never closed) falls back to the reference pose.
-  if (evaluateActuators(y, uy, &A)) {
-    y.setZero();
-    if (evaluateActuators(y, uy, &A)) return "the reference configuration is outside the workspace";
-  }
-  double res = (u - uy).cwiseAbs().maxCoeff();
-  for (int it = 0; it < max_iterations && res > options_.tolerance; ++it) {
-    const Eigen::PartialPivLU<Matrix2> lu(A);
-    if (!(std::abs(lu.determinant()) > kCollapseTolerance * A.squaredNorm()))
-      return "the actuator Jacobian is singular (actuation singularity)";
-    const Vector2 step = lu.solve(u - uy);
-    bool accepted = false;
-    for (double lambda = 1.0; lambda > 1e-3 && !accepted; lambda *= 0.5) {
-      const Vector2 y_try = y + lambda * step;
-      if (evaluateActuators(y_try, u_try, nullptr)) continue;
-      const double res_try = (u - u_try).cwiseAbs().maxCoeff();
-      // Close to convergence rounding may stall the residual; take the full step there anyway.
-      if (res_try < res || (lambda == 1.0 && res < 1e3 * options_.tolerance)) {
-        y = y_try;
-        accepted = true;
-      }
-    }
-    if (!accepted) return "Newton's method stalled (u is outside the workspace?)";
-    evaluateActuators(y, uy, &A);
-    res = (u - uy).cwiseAbs().maxCoeff();
-  }
-  if (!(res <= options_.tolerance)) return "Newton's method did not converge (u is outside the workspace?)";
-  return nullptr;
+  return detail::dampedNewton2(
+      [this](const Vector2& yy, Vector2& uu, Matrix2* A) { return evaluateActuators(yy, uu, A); }, u, y, max_iterations,
+      options_.tolerance, kCollapseTolerance);
 }
 
 Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_file, const Sprr2u1Options& options)
