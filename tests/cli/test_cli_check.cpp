@@ -7,6 +7,7 @@
 
 #include "cli_models.hpp"
 #include "cli_runner.hpp"
+#include "test_models.hpp"
 
 namespace spindle::test {
 namespace {
@@ -36,7 +37,7 @@ TEST(CliCheck, IndefiniteInertiaFailsNamingTheLink) {
 }
 
 TEST(CliCheck, FileThatDoesNotLoadIsAProblem) {
-  const std::string path = ::testing::TempDir() + "spindle_cli_dangling_child.urdf";
+  const std::string path = spindle::test::tempPath("spindle_cli_dangling_child.urdf");
   std::ofstream(path) << R"(<robot name="r"><link name="a"/>
     <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint></robot>)";
   const CliResult r = runCli({"check", path});

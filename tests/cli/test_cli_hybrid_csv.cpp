@@ -9,6 +9,7 @@
 
 #include "cli_hybrid_models.hpp"
 #include "cli_runner.hpp"
+#include "test_models.hpp"
 #include "mini_json.hpp"
 
 namespace spindle::test {
@@ -22,9 +23,7 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 std::string writeFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
+  return spindle::test::writeTempFile(name, text);
 }
 
 std::string number(double x) { return joinNumbers({x}); }

@@ -7,6 +7,7 @@
 
 #include "cli_hybrid_models.hpp"
 #include "cli_runner.hpp"
+#include "test_models.hpp"
 
 namespace spindle::test {
 namespace {
@@ -44,7 +45,7 @@ TEST(CliHybridErrors, NonUnitFreeFlyerQuaternion) {
 }
 
 TEST(CliHybridErrors, BrokenYamlIsOneLine) {
-  const std::string yml = ::testing::TempDir() + "spindle_cli_broken_info.yml";
+  const std::string yml = spindle::test::tempPath("spindle_cli_broken_info.yml");
   std::ofstream(yml) << "submechanisms:\n- name: [unclosed\n  type: {\n";
   expectError({"info", rh5NumericalLeg().urdf, yml}, {"spindle_cli_broken_info.yml"});
   expectError({"idyn", rh5NumericalLeg().urdf, yml, "--y", kY6}, {"spindle_cli_broken_info.yml"});
@@ -79,7 +80,7 @@ TEST(CliHybridErrors, ModelFormsThatDoNotFit) {
   expectError({"info", f.yml, f.urdf}, {"URDF first"});
   expectError({"info", f.urdf, f.yml, "--floating-base"}, {"--floating-base", "3T+3R"});
   expectError({"dynamics", f.urdf, f.yml, "--q", kY6}, {f.yml});
-  const std::string missing = ::testing::TempDir() + "no_such_submechanisms.yml";
+  const std::string missing = spindle::test::tempPath("no_such_submechanisms.yml");
   expectError({"info", f.urdf, missing}, {"no_such_submechanisms.yml"});
 }
 

@@ -7,6 +7,7 @@
 #include "cli_hybrid_models.hpp"
 #include "cli_models.hpp"
 #include "cli_runner.hpp"
+#include "test_models.hpp"
 #include "mini_json.hpp"
 
 namespace spindle::test {
@@ -77,7 +78,7 @@ TEST(CliHybridInfo, FreeFlyerPositionsAreSevenNamedEntries) {
 
 TEST(CliHybridInfo, SmurfNamesTheSameModel) {
   const HybridFiles f = rh5NumericalLeg();
-  const std::string smurf = ::testing::TempDir() + "spindle_cli_rh5.smurf";
+  const std::string smurf = spindle::test::tempPath("spindle_cli_rh5.smurf");
   std::ofstream(smurf) << "modelname: RH5\nfiles:\n- " << f.urdf << "\n- " << f.yml << "\n";
   const CliResult a = runCli({"info", smurf, "--json"});
   const CliResult b = runCli(hybridArgs("info", f, {"--json"}));
@@ -116,7 +117,7 @@ TEST(CliHybridCheck, ImplausibleTreeInertiasFailNamingTheUrdf) {
 
 TEST(CliHybridCheck, PlausibleModelPassesWithOneOkLine) {
   // The KUKA arm as one serial module: a hybrid model without any warning.
-  const std::string yml = ::testing::TempDir() + "spindle_cli_kuka_serial.yml";
+  const std::string yml = spindle::test::tempPath("spindle_cli_kuka_serial.yml");
   std::ofstream out(yml);
   out << "submechanisms:\n- name: arm\n  type: 7R\n  contextual_name: kuka_arm\n";
   for (const char* key : {"jointnames_spanningtree", "jointnames_independent", "jointnames_active"}) {
@@ -134,7 +135,7 @@ TEST(CliHybridCheck, PlausibleModelPassesWithOneOkLine) {
 }
 
 TEST(CliHybridCheck, FileThatDoesNotLoadIsOneProblem) {
-  const std::string yml = ::testing::TempDir() + "spindle_cli_broken.yml";
+  const std::string yml = spindle::test::tempPath("spindle_cli_broken.yml");
   std::ofstream(yml) << "submechanisms:\n- name: [unclosed\n";
   const CliResult r = runCli({"check", rh5NumericalLeg().urdf, yml});
   EXPECT_EQ(r.status, 1) << r.out << r.err;

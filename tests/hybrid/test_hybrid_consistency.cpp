@@ -109,7 +109,9 @@ TEST_P(Hybrid, PowerBalanceAcrossCoordinateSets) {
     const double p_tree = hd.tau.dot(hd.qd), p_y = hd.tau_y.dot(hd.yd), p_u = hd.tau_u.dot(hd.ud);
     const double scale = std::max(1.0, std::abs(p_tree));
     EXPECT_NEAR(p_y, p_tree, 1e-10 * scale) << nh().name;
-    if (hm.p == hm.m) EXPECT_NEAR(p_u, p_tree, 1e-10 * scale) << nh().name;
+    if (hm.p == hm.m) {
+      EXPECT_NEAR(p_u, p_tree, 1e-10 * scale) << nh().name;
+    }
   }
 }
 

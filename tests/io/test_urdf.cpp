@@ -384,7 +384,9 @@ TEST(ioUrdfImplausible, IndefiniteInertiaLoadsWithAWarning) {
   ASSERT_FALSE(m.warnings.empty());
   EXPECT_TRUE(contains(m.warnings, "LLAnkle_E11_Link")) << ::testing::PrintToString(m.warnings);
   for (const std::string& w : m.warnings)
-    if (w.find("LLAnkle_E11_Link") != std::string::npos) EXPECT_NE(w.find("indefinite"), std::string::npos) << w;
+    if (w.find("LLAnkle_E11_Link") != std::string::npos) {
+      EXPECT_NE(w.find("indefinite"), std::string::npos) << w;
+    }
 }
 
 TEST(ioUrdfImplausible, StrictModeThrowsNamingTheLink) {

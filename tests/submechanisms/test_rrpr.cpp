@@ -27,9 +27,7 @@ constexpr double kPi = std::numbers::pi;
 double wrap(double a) { return std::remainder(a, 2.0 * kPi); }
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("spindle_test_rrpr_" + name + ".urdf");
-  std::ofstream(path) << text;
-  return path.string();
+  return test::writeTempFile("rrpr_" + name + ".urdf", text);
 }
 
 ModuleSpec lambdaSpec(const std::string& file, const std::string& crank, const std::string& passive,

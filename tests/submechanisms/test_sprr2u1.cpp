@@ -404,8 +404,7 @@ const Table41& table41() {
     }
     x << "</robot>\n";
     Table41 out;
-    out.file = (std::filesystem::temp_directory_path() / "spindle_test_sprr2u1_table_4_1.urdf").string();
-    std::ofstream(out.file) << x.str();
+    out.file = test::writeTempFile("sprr2u1_table_4_1.urdf", x.str());
     out.spec.name = "table_4_1_ankle";
     out.spec.type = "2-SPRR+1U";
     out.spec.file_path = out.file;

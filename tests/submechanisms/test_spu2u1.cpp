@@ -326,11 +326,7 @@ ModuleSpec table44Spec(const std::string& file) {
   return spec;
 }
 
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / name).string();
-  std::ofstream(path) << text;
-  return path;
-}
+std::string writeTemp(const std::string& name, const std::string& text) { return test::writeTempFile(name, text); }
 
 TEST(Spu2u1Book, Table44TorsoActuatorLengths) {
   const auto spu = makeSpu(table44Spec(writeTemp("spindle_table44_torso.urdf", table44Urdf())));

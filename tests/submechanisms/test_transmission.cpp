@@ -111,11 +111,7 @@ TEST(Transmission, Rh5v2HeadGAndOffsetAreTheFile) {
 }
 
 namespace {
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / name).string();
-  std::ofstream(path) << text;
-  return path;
-}
+std::string writeTemp(const std::string& name, const std::string& text) { return test::writeTempFile(name, text); }
 
 const char* kCoupled = R"(<robot name="coupled">
   <link name="base"/><link name="a"/><link name="b"/><link name="c"/><link name="d"/>

@@ -1,6 +1,25 @@
 #include "test_models.hpp"
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
 namespace spindle::test {
+
+std::string tempPath(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path();
+  return (dir / ("spindle_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+std::string writeTempFile(const std::string& name, const std::string& text) {
+  const std::string path = tempPath(name);
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path);
+  return path;
+}
 
 std::string modelPath(const std::string& relative) { return std::string(SPINDLE_MODELS_DIR) + "/" + relative; }
 std::string dataPath(const std::string& relative) { return std::string(SPINDLE_TEST_DATA_DIR) + "/" + relative; }

@@ -23,6 +23,13 @@ struct NamedModel {
 };
 const std::vector<NamedModel>& treeModels();
 
+/// Writes `text` to a file in the temporary directory and returns its path. The process id is part
+/// of the name because ctest runs tests of one binary in parallel processes, and two of them
+/// writing the same path make one read a half-written file.
+std::string writeTempFile(const std::string& name, const std::string& text);
+/// The path writeTempFile would use for `name`, for tests that write the file themselves.
+std::string tempPath(const std::string& name);
+
 /// Random vector with entries in [-1, 1].
 VectorX randomVector(int n, std::mt19937& rng);
 
