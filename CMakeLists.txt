@@ -15,6 +15,8 @@ option(SPINDLE_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
 option(SPINDLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPINDLE_TSAN "Build with ThreadSanitizer" OFF)
 option(SPINDLE_WITH_MUJOCO "Compare against MuJoCo in the tests (needs libmujoco-dev)" ON)
+option(SPINDLE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; preset fuzz)" OFF)
+option(SPINDLE_PYTHON "Build the Python module (needs pybind11-dev, python3-dev, python3-numpy)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
@@ -36,6 +38,10 @@ if(SPINDLE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(SPINDLE_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static library ends up inside the Python extension
+endif()
+
 # Every .cpp under src/ belongs to the library (one concept per file, mirroring include/).
 file(GLOB_RECURSE SPINDLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(spindle ${SPINDLE_SOURCES})
@@ -44,7 +50,14 @@ target_link_libraries(spindle PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} 
 target_include_directories(spindle PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(spindle PUBLIC SPINDLE_VERSION="${PROJECT_VERSION}")
 
+# Python before apps: the CLI's `analyze` needs the interpreter and where the package is built.
+if(SPINDLE_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(apps)
+if(SPINDLE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(SPINDLE_BUILD_TESTS)
   enable_testing()

@@ -36,8 +36,14 @@ add_executable(spindle_cli
   state_command.cpp
   idyn_command.cpp
   fdyn_command.cpp
+  analyze_command.cpp
 )
 target_link_libraries(spindle_cli PRIVATE spindle spindle_cli_util ${SPINDLE_CLI11})
+if(SPINDLE_PYTHON)
+  target_compile_definitions(spindle_cli PRIVATE SPINDLE_PYTHON_EXECUTABLE="${SPINDLE_PYTHON_EXECUTABLE}"
+                                                 SPINDLE_PYTHON_DIR="${SPINDLE_PYTHON_DIR}")
+  add_dependencies(spindle_cli spindle_python)
+endif()
 set_target_properties(spindle_cli PROPERTIES
   OUTPUT_NAME spindle
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin

@@ -28,5 +28,7 @@ Command addCheckCommand(CLI::App& app);
 Command addStateCommand(CLI::App& app);
 Command addIdynCommand(CLI::App& app);
 Command addFdynCommand(CLI::App& app);
+/// `analyze` hands over to the Python report program (needs the Python module).
+Command addAnalyzeCommand(CLI::App& app);
 
 }  // namespace spindle::cli

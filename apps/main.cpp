@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
   app.footer("Exit status: 0 success, 1 'check' found problems, 2 error.");
 
   const std::vector<Command> commands{addInfoCommand(app),  addDynamicsCommand(app), addCheckCommand(app),
-                                      addStateCommand(app), addIdynCommand(app),     addFdynCommand(app)};
+                                      addStateCommand(app), addIdynCommand(app),     addFdynCommand(app),
+                                      addAnalyzeCommand(app)};
 
   try {
     app.parse(argc, argv);
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
     // CLI11 says "A subcommand is required" for a misspelt one, which hides the typo.
     if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty())
-      return fail(std::string("unknown subcommand '") + argv[1] + "' (expected info, dynamics, check, state, idyn or fdyn)");
+      return fail(std::string("unknown subcommand '") + argv[1] + "' (expected info, dynamics, check, state, idyn, fdyn or analyze)");
     return fail(e.what());
   }
 

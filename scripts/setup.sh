@@ -6,7 +6,9 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libyaml-cpp-dev libcli11-dev
-          libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev)
+          libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev
+          python3 python3-dev pybind11-dev python3-numpy python3-matplotlib python3-yaml python3-pytest
+          poppler-utils)
 
 missing=()
 for p in "${packages[@]}"; do
