@@ -50,6 +50,9 @@ target_link_libraries(spindle PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} 
 target_include_directories(spindle PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(spindle PUBLIC SPINDLE_VERSION="${PROJECT_VERSION}")
 
+if(SPINDLE_BUILD_TESTS)
+  enable_testing()  # before python/, which registers its pytest suite
+endif()
 # Python before apps: the CLI's `analyze` needs the interpreter and where the package is built.
 if(SPINDLE_PYTHON)
   add_subdirectory(python)

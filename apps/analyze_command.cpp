@@ -30,17 +30,19 @@ namespace {
   throw Error(std::string("cannot run ") + SPINDLE_PYTHON_EXECUTABLE + ": " + std::strerror(errno));
 #else
   (void)args;
-  throw Error("this spindle was built without its Python module, which draws the report "
-              "(configure with -DSPINDLE_PYTHON=ON; needs pybind11-dev, python3-numpy, python3-matplotlib)");
+  throw Error(
+      "this spindle was built without its Python module, which draws the report "
+      "(configure with -DSPINDLE_PYTHON=ON; needs pybind11-dev, python3-numpy, python3-matplotlib)");
 #endif
 }
 
 }  // namespace
 
 Command addAnalyzeCommand(CLI::App& app) {
-  CLI::App* sub = app.add_subcommand(
-      "analyze", "Hybrid robot: write a PDF report (workspace, module maps, joint swings, payload). "
-                 "Usage: spindle analyze MODEL [SUBMECHANISMS] [-o report.pdf]; see 'spindle analyze --help'");
+  CLI::App* sub =
+      app.add_subcommand("analyze",
+                         "Hybrid robot: write a PDF report (workspace, module maps, joint swings, payload). "
+                         "Usage: spindle analyze MODEL [SUBMECHANISMS] [-o report.pdf]; see 'spindle analyze --help'");
   // Everything after `analyze`, --help included, belongs to the Python program.
   sub->set_help_flag();
   sub->allow_extras();

@@ -35,7 +35,8 @@ int checkHybrid(const CheckArgs& args, std::ostream& out) {
   }
   if (!hm.warnings.empty()) return kProblems;
   out << hm.submechanism_file << ": OK: hybrid model '" << hm.tree.name << "', " << hm.moduleCount()
-      << (hm.moduleCount() == 1 ? " module" : " modules") << ", n = " << hm.n() << ", m = " << hm.m << ", p = " << hm.p << ", loops = " << hm.loops << '\n';
+      << (hm.moduleCount() == 1 ? " module" : " modules") << ", n = " << hm.n() << ", m = " << hm.m << ", p = " << hm.p
+      << ", loops = " << hm.loops << '\n';
   return kOk;
 }
 
@@ -52,8 +53,9 @@ int check(const CheckArgs& args, std::ostream& out) {
   }
   for (const std::string& w : model.warnings) out << model.source_file << ": " << oneLine(w) << '\n';
   if (!model.warnings.empty()) return kProblems;
-  out << model.source_file << ": OK: model '" << model.name << "', " << model.nbodies - 1 << " movable joints, nq = "
-      << model.nq << ", nv = " << model.nv << ", mass " << formatShort(model.mass()) << " kg\n";
+  out << model.source_file << ": OK: model '" << model.name << "', " << model.nbodies - 1
+      << " movable joints, nq = " << model.nq << ", nv = " << model.nv << ", mass " << formatShort(model.mass())
+      << " kg\n";
   return kOk;
 }
 
@@ -62,8 +64,7 @@ int check(const CheckArgs& args, std::ostream& out) {
 Command addCheckCommand(CLI::App& app) {
   auto args = std::make_shared<CheckArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "check",
-      "Validate a model strictly: one line per problem and exit status 1 if there is any (warnings count)");
+      "check", "Validate a model strictly: one line per problem and exit status 1 if there is any (warnings count)");
   addModelArguments(*cmd, args->model, ModelForms::TreeOrHybrid);
   return {cmd, [args] { return check(*args, std::cout); }};
 }

@@ -69,9 +69,11 @@ CsvTable parseCsv(std::istream& in, const std::string& path) {
     if (!have_header) {
       std::set<std::string> seen;
       for (std::size_t c = 0; c < cells.size(); ++c) {
-        const std::string where = path + ": header (line " + std::to_string(line_no) + "), column " + std::to_string(c + 1);
+        const std::string where =
+            path + ": header (line " + std::to_string(line_no) + "), column " + std::to_string(c + 1);
         if (cells[c].empty()) throw CsvError(where + ": the column has no name");
-        if (!seen.insert(cells[c]).second) throw CsvError(where + " '" + shortName(cells[c]) + "': the name appears twice");
+        if (!seen.insert(cells[c]).second)
+          throw CsvError(where + " '" + shortName(cells[c]) + "': the name appears twice");
       }
       table.header = std::move(cells);
       table.header_line = line_no;

@@ -123,14 +123,14 @@ Command addDynamicsCommand(CLI::App& app) {
   cmd->add_flag("--json", args->json,
                 "Print one JSON object {joints, tau, M, bias, gravity} with full-precision numbers");
   return {cmd, [args] {
-    const Model model = loadModel(args->model);
-    const DynamicsResult r = compute(model, *args);
-    if (args->json)
-      printJson(r, std::cout);
-    else
-      printText(model, r, std::cout);
-    return kOk;
-  }};
+            const Model model = loadModel(args->model);
+            const DynamicsResult r = compute(model, *args);
+            if (args->json)
+              printJson(r, std::cout);
+            else
+              printText(model, r, std::cout);
+            return kOk;
+          }};
 }
 
 }  // namespace spindle::cli

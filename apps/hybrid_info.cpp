@@ -29,8 +29,15 @@ void printHybridInfoText(const HybridModel& hm, std::ostream& out) {
   // Book Table 18.1: one row per module, its sizes, and the column sums.
   out << "modules:\n";
   using A = TextTable::Align;
-  TextTable modules({{"#", A::Right}, {"contextual name"}, {"name"}, {"type"}, {"canonical type"},
-                     {"n", A::Right}, {"m", A::Right}, {"p", A::Right}, {"loops", A::Right}});
+  TextTable modules({{"#", A::Right},
+                     {"contextual name"},
+                     {"name"},
+                     {"type"},
+                     {"canonical type"},
+                     {"n", A::Right},
+                     {"m", A::Right},
+                     {"p", A::Right},
+                     {"loops", A::Right}});
   for (int i = 0; i < hm.moduleCount(); ++i) {
     const Submechanism& mod = *hm.modules[i];
     const ModuleSpec& s = mod.spec();
@@ -51,8 +58,7 @@ void printHybridInfoText(const HybridModel& hm, std::ostream& out) {
         << "      active         " << joinNames(s.active) << '\n';
   }
   const HybridNames names(hm);
-  out << "y (positions)   " << joinNames(names.y_position) << '\n'
-      << "u (actuators)   " << joinNames(names.u) << '\n';
+  out << "y (positions)   " << joinNames(names.y_position) << '\n' << "u (actuators)   " << joinNames(names.u) << '\n';
   out << "warnings:" << (hm.warnings.empty() ? " none" : "") << '\n';
   for (const std::string& w : hm.warnings) out << "  " << oneLine(w) << '\n';
 }

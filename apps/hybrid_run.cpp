@@ -76,9 +76,11 @@ std::string setTitle(CoordinateSet set) {
 // One table per coordinate set, a column per vector. A free flyer's positions (7 per 6 velocities)
 // get a table of their own.
 void printText(const HybridModel& hm, const HybridNames& names, const HybridData& data,
-               const std::vector<std::string>& outputs, std::ostream& out) {
-  out << "hybrid model '" << hm.tree.name << "' (" << hm.urdf_file << ", " << hm.submechanism_file << "): n = " << hm.n()
-      << ", m = " << hm.m << ", p = " << hm.p << "\n";
+               const std::vector<std::string>& outputs, const std::vector<std::pair<std::string, std::string>>& facts,
+               std::ostream& out) {
+  out << "hybrid model '" << hm.tree.name << "' (" << hm.urdf_file << ", " << hm.submechanism_file
+      << "): n = " << hm.n() << ", m = " << hm.m << ", p = " << hm.p << "\n";
+  for (const auto& [key, value] : facts) out << key << ": " << value << "\n";
   out << "(6 significant digits; --json gives full precision)\n";
   std::vector<std::vector<std::string>> groups;  // keys printed in one table
   for (const std::string& key : outputs) {
@@ -101,7 +103,8 @@ void printText(const HybridModel& hm, const HybridNames& names, const HybridData
     const std::vector<std::string>& rows = names.of(g.front());
     for (std::size_t r = 0; r < rows.size(); ++r) {
       std::vector<std::string> cells{rows[r]};
-      for (const std::string& key : g) cells.push_back(formatShort(dataVector(data, key)[static_cast<Eigen::Index>(r)]));
+      for (const std::string& key : g)
+        cells.push_back(formatShort(dataVector(data, key)[static_cast<Eigen::Index>(r)]));
       table.addRow(std::move(cells));
     }
     table.print(out);
@@ -109,17 +112,18 @@ void printText(const HybridModel& hm, const HybridNames& names, const HybridData
 }
 
 void printJson(const HybridNames& names, const HybridData& data, const std::vector<std::string>& outputs,
-               std::ostream& out) {
+               const std::vector<std::pair<std::string, std::string>>& facts, std::ostream& out) {
   JsonWriter j(out);
   j.beginObject();
+  for (const auto& [key, value] : facts) j.key(key).string(value);
   std::set<std::string> name_lists;
   for (const std::string& key : outputs) {
     const VectorX& x = dataVector(data, key);
     j.key(key).numbers(std::span<const double>(x.data(), static_cast<std::size_t>(x.size())));
     const VectorKind k = vectorKind(key);
-    const char* list = k.set == CoordinateSet::Actuated ? "u_names"
+    const char* list = k.set == CoordinateSet::Actuated      ? "u_names"
                        : k.set == CoordinateSet::Independent ? (k.position ? "y_position_names" : "y_names")
-                                                            : (k.position ? "tree_position_names" : "tree_names");
+                                                             : (k.position ? "tree_position_names" : "tree_names");
     name_lists.insert(list);
   }
   // The names of every vector printed, so that the object describes itself.
@@ -136,7 +140,8 @@ int runSingle(const HybridCommand& cmd, const HybridModel& hm, const HybridNames
   std::set<std::string> given;
   for (const auto& [key, text] : cmd.text)
     if (text) given.insert(key);
-  const Variant& v = selectVariant(cmd, given, [&](const std::string& k) { return cmd.option.at(k); }, "", "");
+  const Variant& v = selectVariant(
+      cmd, given, [&](const std::string& k) { return cmd.option.at(k); }, "", "");
   InputValues in;
   for (const InputSpec& s : v.inputs) {
     const std::size_t size = names.of(s.key).size();
@@ -149,10 +154,12 @@ int runSingle(const HybridCommand& cmd, const HybridModel& hm, const HybridNames
   HybridData data(hm);
   v.compute(hm, data, in);
   checkFinite(names, data, v.outputs);
+  const std::vector<std::pair<std::string, std::string>> facts =
+      cmd.facts ? cmd.facts(hm) : std::vector<std::pair<std::string, std::string>>{};
   if (cmd.json)
-    printJson(names, data, v.outputs, out);
+    printJson(names, data, v.outputs, facts, out);
   else
-    printText(hm, names, data, v.outputs, out);
+    printText(hm, names, data, v.outputs, facts, out);
   return kOk;
 }
 
@@ -185,9 +192,11 @@ int runCsv(const HybridCommand& cmd, const HybridModel& hm, const HybridNames& n
     const std::string where = header_where + ", column " + std::to_string(c + 1) + " '" + oneLine(h) + "'";
     const auto it = known.find(h);
     if (it == known.end())
-      throw Error(cmd.csv, where, "not an input of this command (columns are <vector>_<coordinate>, e.g. '" +
-                                      example + "'; see --help and 'spindle info')");
-    if (ambiguous.count(h)) throw Error(cmd.csv, where, "ambiguous for this model: two vectors have a column of this name");
+      throw Error(cmd.csv, where,
+                  "not an input of this command (columns are <vector>_<coordinate>, e.g. '" + example +
+                      "'; see --help and 'spindle info')");
+    if (ambiguous.count(h))
+      throw Error(cmd.csv, where, "ambiguous for this model: two vectors have a column of this name");
     const auto& [key, entry] = it->second;
     auto& cols = column_of[key];
     cols.resize(names.of(key).size(), -1);
@@ -197,12 +206,13 @@ int runCsv(const HybridCommand& cmd, const HybridModel& hm, const HybridNames& n
   for (const auto& [key, cols] : column_of) {
     for (std::size_t k = 0; k < cols.size(); ++k)
       if (cols[k] < 0)
-        throw Error(cmd.csv, header_where, "column '" + key + "_" + names.of(key)[k] + "' is missing (" + key +
-                                               " needs all " + std::to_string(cols.size()) + " of its columns)");
+        throw Error(cmd.csv, header_where,
+                    "column '" + key + "_" + names.of(key)[k] + "' is missing (" + key + " needs all " +
+                        std::to_string(cols.size()) + " of its columns)");
     present.insert(key);
   }
-  const Variant& v =
-      selectVariant(cmd, present, [](const std::string& k) { return k + "_* columns"; }, cmd.csv, header_where);
+  const Variant& v = selectVariant(
+      cmd, present, [](const std::string& k) { return k + "_* columns"; }, cmd.csv, header_where);
 
   // Buffered, so that an error in a later row leaves stdout empty rather than half written.
   std::ostringstream buffer;
@@ -259,8 +269,9 @@ void addVectorOption(CLI::App& app, HybridCommand& cmd, const std::string& key, 
 void addIndependentStateOptions(CLI::App& app, HybridCommand& cmd, bool accelerations) {
   const std::string format = kVectorFormat;
   addVectorOption(app, cmd, "y", "--y", "Independent positions, nqy values (a free flyer: x y z qx qy qz qw)" + format);
-  addVectorOption(app, cmd, "yd", "--yd",
-                  "Independent velocities, m values (default: zeros; a free flyer: body twist wx wy wz vx vy vz)" + format);
+  addVectorOption(
+      app, cmd, "yd", "--yd",
+      "Independent velocities, m values (default: zeros; a free flyer: body twist wx wy wz vx vy vz)" + format);
   if (accelerations)
     addVectorOption(app, cmd, "ydd", "--ydd", "Independent accelerations, m values (default: zeros)" + format);
 }
@@ -289,7 +300,8 @@ std::string csvHelp(const HybridCommand& cmd) {
     for (const InputSpec& s : v.inputs)
       if (keys.erase(s.key)) list += (list.empty() ? "" : ", ") + s.key + "_<name> (" + cmd.option.at(s.key) + ")";
   return "Run once per row of a CSV file instead of the vector options. The first line names the columns "
-         "<vector>_<coordinate>: " + list +
+         "<vector>_<coordinate>: " +
+         list +
          ", with the coordinate names of 'spindle info' (a free flyer's positions: <joint>_x _y _z _qx _qy _qz _qw). "
          "Columns may come in any order; a vector is given by all of its columns or by none (then zeros, where "
          "optional). Prints a CSV line per row, with a header of the same scheme.";

@@ -37,11 +37,14 @@ struct Variant {
 struct HybridCommand {
   std::vector<Variant> variants;
   ModelArgs model;
-  std::map<std::string, std::string> option;                 ///< key -> "--y"
-  std::map<std::string, std::optional<std::string>> text;    ///< key -> the option's value, if given
-  std::map<std::string, CLI::Option*> parsed;                ///< key -> its CLI11 option
+  std::map<std::string, std::string> option;               ///< key -> "--y"
+  std::map<std::string, std::optional<std::string>> text;  ///< key -> the option's value, if given
+  std::map<std::string, CLI::Option*> parsed;              ///< key -> its CLI11 option
   std::string csv;
   bool json = false;
+  /// Facts about the computation for the output (e.g. fdyn's "method"), as (key, value) strings
+  /// from the loaded model: JSON members, and lines under the text header.
+  std::function<std::vector<std::pair<std::string, std::string>>(const HybridModel&)> facts;
 };
 
 /// Adds the hybrid MODEL positionals to a subcommand.

@@ -95,9 +95,10 @@ void checkIndependentPositions(const HybridModel& hm, const HybridNames& names, 
     const int first = hm.y_offset[i] + 3;  // after x y z
     const double norm = y.segment(first, 4).norm();
     if (std::abs(norm - 1.0) > 1e-6)
-      throw Error("", what, "the quaternion " + names.y_position[first] + " .. " + names.y_position[first + 3] +
-                                " (values " + std::to_string(first + 1) + " to " + std::to_string(first + 4) +
-                                ") has norm " + formatShort(norm) + ", expected a unit quaternion");
+      throw Error("", what,
+                  "the quaternion " + names.y_position[first] + " .. " + names.y_position[first + 3] + " (values " +
+                      std::to_string(first + 1) + " to " + std::to_string(first + 4) + ") has norm " +
+                      formatShort(norm) + ", expected a unit quaternion");
   }
 }
 

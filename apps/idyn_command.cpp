@@ -17,9 +17,10 @@ Command addIdynCommand(CLI::App& app) {
                     [](const HybridModel& hm, HybridData& d, const InputValues& in) {
                       inverseDynamics(hm, d, in.at("y"), in.at("yd"), in.at("ydd"));
                     }}};
-  CLI::App* sub = app.add_subcommand(
-      "idyn", "Hybrid robot: inverse dynamics, actuator forces tau_u, independent-joint forces tau_y and "
-              "spanning-tree forces tau at (y, yd, ydd)");
+  CLI::App* sub =
+      app.add_subcommand("idyn",
+                         "Hybrid robot: inverse dynamics, actuator forces tau_u, independent-joint forces tau_y and "
+                         "spanning-tree forces tau at (y, yd, ydd)");
   addHybridModel(*sub, *cmd);
   addIndependentStateOptions(*sub, *cmd, /*accelerations=*/true);
   finishHybridCommand(*sub, *cmd);

@@ -40,7 +40,8 @@ std::string mimicText(const Mimic& mm) {
 void printText(const Model& m, std::ostream& out) {
   out << "model           " << m.name << '\n'
       << "file            " << m.source_file << '\n'
-      << "bodies          " << m.nbodies << " (body 0 is " << (m.floating_base ? "the world" : "the fixed root link '" + m.body_name[0] + "'") << ")\n"
+      << "bodies          " << m.nbodies << " (body 0 is "
+      << (m.floating_base ? "the world" : "the fixed root link '" + m.body_name[0] + "'") << ")\n"
       << "movable joints  " << m.nbodies - 1 << '\n'
       << "DOF             nq = " << m.nq << ", nv = " << m.nv << '\n'
       << "mass            " << formatShort(m.mass()) << " kg"
@@ -128,26 +129,27 @@ void printJson(const Model& m, std::ostream& out) {
 Command addInfoCommand(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "info", "Describe a model: DOF, mass, joints, limits, frames, warnings; for a hybrid robot its modules "
-              "(book Table 18.1)");
+      "info",
+      "Describe a model: DOF, mass, joints, limits, frames, warnings; for a hybrid robot its modules "
+      "(book Table 18.1)");
   addModelArguments(*cmd, args->model, ModelForms::TreeOrHybrid);
   cmd->add_flag("--json", args->json, "Print one JSON object instead of tables");
   return {cmd, [args] {
-    if (isHybrid(args->model)) {
-      const HybridModel model = loadHybrid(args->model);
-      if (args->json)
-        printHybridInfoJson(model, std::cout);
-      else
-        printHybridInfoText(model, std::cout);
-      return kOk;
-    }
-    const Model model = loadModel(args->model);
-    if (args->json)
-      printJson(model, std::cout);
-    else
-      printText(model, std::cout);
-    return kOk;
-  }};
+            if (isHybrid(args->model)) {
+              const HybridModel model = loadHybrid(args->model);
+              if (args->json)
+                printHybridInfoJson(model, std::cout);
+              else
+                printHybridInfoText(model, std::cout);
+              return kOk;
+            }
+            const Model model = loadModel(args->model);
+            if (args->json)
+              printJson(model, std::cout);
+            else
+              printText(model, std::cout);
+            return kOk;
+          }};
 }
 
 }  // namespace spindle::cli

@@ -22,15 +22,16 @@ int fail(const std::string& message) {
 
 int main(int argc, char** argv) {
   using namespace spindle::cli;
-  CLI::App app("Rigid-body dynamics of robot descriptions: URDF trees, and series-parallel hybrid robots "
-               "(URDF + submechanism YAML, or SMURF)",
-               "spindle");
+  CLI::App app(
+      "Rigid-body dynamics of robot descriptions: URDF trees, and series-parallel hybrid robots "
+      "(URDF + submechanism YAML, or SMURF)",
+      "spindle");
   app.set_version_flag("--version", SPINDLE_VERSION);
   app.require_subcommand(1);
   app.footer("Exit status: 0 success, 1 'check' found problems, 2 error.");
 
-  const std::vector<Command> commands{addInfoCommand(app),  addDynamicsCommand(app), addCheckCommand(app),
-                                      addStateCommand(app), addIdynCommand(app),     addFdynCommand(app),
+  const std::vector<Command> commands{addInfoCommand(app),   addDynamicsCommand(app), addCheckCommand(app),
+                                      addStateCommand(app),  addIdynCommand(app),     addFdynCommand(app),
                                       addAnalyzeCommand(app)};
 
   try {
@@ -39,7 +40,8 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
     // CLI11 says "A subcommand is required" for a misspelt one, which hides the typo.
     if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty())
-      return fail(std::string("unknown subcommand '") + argv[1] + "' (expected info, dynamics, check, state, idyn, fdyn or analyze)");
+      return fail(std::string("unknown subcommand '") + argv[1] +
+                  "' (expected info, dynamics, check, state, idyn, fdyn or analyze)");
     return fail(e.what());
   }
 

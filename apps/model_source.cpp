@@ -12,7 +12,8 @@ namespace {
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -22,13 +23,15 @@ bool isYaml(const std::string& path) { return lowerExtension(path) == ".yml" || 
 }  // namespace
 
 void addModelArguments(CLI::App& command, ModelArgs& args, ModelForms forms) {
-  const char* what = forms == ModelForms::Tree     ? "Robot description (URDF file)"
-                     : forms == ModelForms::Hybrid ? "Hybrid robot: a URDF spanning tree (then SUBMECHANISMS) or a SMURF file"
-                                                   : "Robot description: a URDF file, or a SMURF file for a hybrid robot";
+  const char* what = forms == ModelForms::Tree ? "Robot description (URDF file)"
+                     : forms == ModelForms::Hybrid
+                         ? "Hybrid robot: a URDF spanning tree (then SUBMECHANISMS) or a SMURF file"
+                         : "Robot description: a URDF file, or a SMURF file for a hybrid robot";
   command.add_option("MODEL", args.path, what)->required()->check(CLI::ExistingFile);
   if (forms != ModelForms::Tree)
-    command.add_option("SUBMECHANISMS", args.submechanisms,
-                       "Submechanism YAML of the URDF (makes MODEL a hybrid, series-parallel robot)")
+    command
+        .add_option("SUBMECHANISMS", args.submechanisms,
+                    "Submechanism YAML of the URDF (makes MODEL a hybrid, series-parallel robot)")
         ->check(CLI::ExistingFile);
   if (forms != ModelForms::Hybrid)
     command.add_flag("--floating-base", args.floating_base,
@@ -45,8 +48,9 @@ bool isHybrid(const ModelArgs& args) {
   const bool hybrid = smurf || !args.submechanisms.empty();
   // A hybrid model's free flyer is a 3T+3R module of its submechanism file, not a loader option.
   if (hybrid && args.floating_base)
-    throw Error("--floating-base applies to URDF tree models; a hybrid robot's free flyer is a 3T+3R module "
-                "of its submechanism file");
+    throw Error(
+        "--floating-base applies to URDF tree models; a hybrid robot's free flyer is a 3T+3R module "
+        "of its submechanism file");
   return hybrid;
 }
 
@@ -60,7 +64,8 @@ Model loadModel(const ModelArgs& args, bool strict) {
 
 HybridModel loadHybrid(const ModelArgs& args, bool strict) {
   if (!isHybrid(args))
-    throw Error(args.path, "", "this command needs a hybrid model: give the URDF and its submechanism YAML, or a SMURF file");
+    throw Error(args.path, "",
+                "this command needs a hybrid model: give the URDF and its submechanism YAML, or a SMURF file");
   HybridOptions options;
   options.strict = strict;
   if (isSmurf(args.path)) return loadSmurfModel(args.path, options);

@@ -26,14 +26,16 @@ Command addStateCommand(CLI::App& app) {
          forwardSystemState(hm, d, in.at("u"), in.at("ud"), in.at("udd"));
        }},
   };
-  CLI::App* sub = app.add_subcommand(
-      "state", "Hybrid robot: system state (y, q, u and their derivatives) from the independent joints (--y) "
-               "or from the actuators (--u)");
+  CLI::App* sub =
+      app.add_subcommand("state",
+                         "Hybrid robot: system state (y, q, u and their derivatives) from the independent joints (--y) "
+                         "or from the actuators (--u)");
   addHybridModel(*sub, *cmd);
   const std::string list = kVectorFormat;
   addIndependentStateOptions(*sub, *cmd, /*accelerations=*/true);
-  addVectorOption(*sub, *cmd, "u", "--u",
-                  "Actuator positions, p values; instead of --y (a free-flyer base stays at rest at the origin)" + list);
+  addVectorOption(
+      *sub, *cmd, "u", "--u",
+      "Actuator positions, p values; instead of --y (a free-flyer base stays at rest at the origin)" + list);
   addVectorOption(*sub, *cmd, "ud", "--ud", "Actuator velocities, p values (default: zeros)" + list);
   addVectorOption(*sub, *cmd, "udd", "--udd", "Actuator accelerations, p values (default: zeros)" + list);
   finishHybridCommand(*sub, *cmd);

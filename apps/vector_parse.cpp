@@ -59,7 +59,8 @@ std::vector<double> parseNumberList(std::string_view text) {
     std::size_t end = i;
     while (end < text.size() && !isSeparator(text[end])) ++end;
     const std::string_view token = text.substr(i, end - i);
-    values.push_back(parseNumber(token, "value " + std::to_string(values.size() + 1) + " ('" + printable(token) + "')"));
+    values.push_back(
+        parseNumber(token, "value " + std::to_string(values.size() + 1) + " ('" + printable(token) + "')"));
     comma_pending = false;
     i = end;
     skipBlanks();

@@ -87,7 +87,8 @@ void run(benchmark::State& state, Case* c, const std::vector<VectorX>& ys, F&& f
 }
 
 void BM_SystemState(benchmark::State& s, Case* c, bool random) {
-  run(s, c, random ? c->y_random : c->y_track, [&](const VectorX& y) { systemState(c->model, *c->data, y, c->yd, c->ydd); });
+  run(s, c, random ? c->y_random : c->y_track,
+      [&](const VectorX& y) { systemState(c->model, *c->data, y, c->yd, c->ydd); });
 }
 void BM_InverseDynamics(benchmark::State& s, Case* c, bool random) {
   run(s, c, random ? c->y_random : c->y_track,

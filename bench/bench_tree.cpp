@@ -64,7 +64,8 @@ std::vector<std::unique_ptr<Case>>& cases() {
 void loadCases() {
   const std::string base = "arc-opt-wbc/models/";
   cases().push_back(makeCase("kuka_iiwa", loadUrdf(modelPath(base + "kuka/urdf/kuka_iiwa.urdf")), "kuka_lbr_l_tcp"));
-  cases().push_back(makeCase("rh5_leg", loadUrdf(modelPath(base + "rh5/urdf/rh5_single_leg_hybrid.urdf")), "LLAnkle_FT"));
+  cases().push_back(
+      makeCase("rh5_leg", loadUrdf(modelPath(base + "rh5/urdf/rh5_single_leg_hybrid.urdf")), "LLAnkle_FT"));
   UrdfOptions fb;
   fb.floating_base = true;
   Model full = loadUrdf(modelPath(base + "rh5/urdf/rh5_hybrid.urdf"), fb);
@@ -144,16 +145,20 @@ int main(int argc, char** argv) {
   loadCases();
   using Fn = void (*)(benchmark::State&, Case*);
   const std::pair<const char*, Fn> benches[] = {
-      {"BM_FK_q", BM_FK_q}, {"BM_FK_qva", BM_FK_qva}, {"BM_RNEA", BM_RNEA},
-      {"BM_CRBA", BM_CRBA}, {"BM_ABA", BM_ABA},       {"BM_Jacobian", BM_Jacobian},
+      {"BM_FK_q", BM_FK_q},
+      {"BM_FK_qva", BM_FK_qva},
+      {"BM_RNEA", BM_RNEA},
+      {"BM_CRBA", BM_CRBA},
+      {"BM_ABA", BM_ABA},
+      {"BM_Jacobian", BM_Jacobian},
       {"BM_FK_Jacobian", BM_FK_Jacobian},
   };
   for (const auto& [bname, fn] : benches)
     for (const auto& c : cases())
       benchmark::RegisterBenchmark((std::string(bname) + "/" + c->name).c_str(), fn, c.get());
   for (const auto& c : cases())
-    std::printf("%s: nq=%d nv=%d bodies=%d frames=%zu jacobian frame '%s' (%zu supporting joints)\n",
-                c->name.c_str(), c->model.nq, c->model.nv, c->model.nbodies, c->model.frames.size(),
+    std::printf("%s: nq=%d nv=%d bodies=%d frames=%zu jacobian frame '%s' (%zu supporting joints)\n", c->name.c_str(),
+                c->model.nq, c->model.nv, c->model.nbodies, c->model.frames.size(),
                 c->model.frames[c->frame].name.c_str(), c->model.support[c->model.frames[c->frame].body].size());
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -74,37 +74,43 @@ void bindTree(py::module_& m) {
                                for (const Frame& f : mo.frames) names.push_back(f.name);
                                return names;
                              })
-      .def_property_readonly("frame_bodies",
-                             [](const Model& mo) {
-                               std::vector<int> bodies;
-                               for (const Frame& f : mo.frames) bodies.push_back(f.body);
-                               return bodies;
-                             },
-                             "body each frame is attached to (frames are the URDF links, fixed ones included)")
+      .def_property_readonly(
+          "frame_bodies",
+          [](const Model& mo) {
+            std::vector<int> bodies;
+            for (const Frame& f : mo.frames) bodies.push_back(f.body);
+            return bodies;
+          },
+          "body each frame is attached to (frames are the URDF links, fixed ones included)")
       .def_property_readonly("velocity_names", &Model::velocityNames, "one name per velocity coordinate")
-      .def_property_readonly("lower_limits", [](const Model& mo) { return limitsPerDof(mo, &JointLimits::lower); },
-                             "URDF lower position limit per velocity coordinate [rad or m]")
-      .def_property_readonly("upper_limits", [](const Model& mo) { return limitsPerDof(mo, &JointLimits::upper); },
-                             "URDF upper position limit per velocity coordinate [rad or m]")
-      .def_property_readonly("velocity_limits",
-                             [](const Model& mo) { return limitsPerDof(mo, &JointLimits::velocity); },
-                             "URDF velocity limit per velocity coordinate [rad/s or m/s]")
-      .def_property_readonly("effort_limits", [](const Model& mo) { return limitsPerDof(mo, &JointLimits::effort); },
-                             "URDF effort limit per velocity coordinate [N m or N]")
-      .def_property_readonly("body_masses",
-                             [](const Model& mo) {
-                               VectorX out(mo.nbodies);
-                               for (int i = 0; i < mo.nbodies; ++i) out[i] = mo.inertia[i].mass();
-                               return out;
-                             },
-                             "mass of each body with its fixed children folded in [kg]")
-      .def_property_readonly("body_centers_of_mass",
-                             [](const Model& mo) {
-                               MatrixX out(mo.nbodies, 3);
-                               for (int i = 0; i < mo.nbodies; ++i) out.row(i) = mo.inertia[i].com().transpose();
-                               return out;
-                             },
-                             "centre of mass of each body in its body frame [m] (nbodies x 3; zeros if massless)")
+      .def_property_readonly(
+          "lower_limits", [](const Model& mo) { return limitsPerDof(mo, &JointLimits::lower); },
+          "URDF lower position limit per velocity coordinate [rad or m]")
+      .def_property_readonly(
+          "upper_limits", [](const Model& mo) { return limitsPerDof(mo, &JointLimits::upper); },
+          "URDF upper position limit per velocity coordinate [rad or m]")
+      .def_property_readonly(
+          "velocity_limits", [](const Model& mo) { return limitsPerDof(mo, &JointLimits::velocity); },
+          "URDF velocity limit per velocity coordinate [rad/s or m/s]")
+      .def_property_readonly(
+          "effort_limits", [](const Model& mo) { return limitsPerDof(mo, &JointLimits::effort); },
+          "URDF effort limit per velocity coordinate [N m or N]")
+      .def_property_readonly(
+          "body_masses",
+          [](const Model& mo) {
+            VectorX out(mo.nbodies);
+            for (int i = 0; i < mo.nbodies; ++i) out[i] = mo.inertia[i].mass();
+            return out;
+          },
+          "mass of each body with its fixed children folded in [kg]")
+      .def_property_readonly(
+          "body_centers_of_mass",
+          [](const Model& mo) {
+            MatrixX out(mo.nbodies, 3);
+            for (int i = 0; i < mo.nbodies; ++i) out.row(i) = mo.inertia[i].com().transpose();
+            return out;
+          },
+          "centre of mass of each body in its body frame [m] (nbodies x 3; zeros if massless)")
       .def("mass", &Model::mass, "total mass [kg]")
       .def("neutral", &Model::neutral, "the zero configuration (identity quaternion for a free flyer)")
       .def("body_index", &Model::bodyIndex, py::arg("link"))
@@ -116,87 +122,115 @@ void bindTree(py::module_& m) {
 
   py::class_<Data>(m, "Data", "Workspace and results of the tree algorithms for one Model (one per thread).")
       .def(py::init<const Model&>(), py::arg("model"))
-      .def_property_readonly("tau", [](const Data& d) -> const VectorX& { return d.tau; }, kView)
-      .def_property_readonly("M", [](const Data& d) -> const MatrixX& { return d.M; }, kView)
-      .def_property_readonly("nle", [](const Data& d) -> const VectorX& { return d.nle; }, kView)
-      .def_property_readonly("g", [](const Data& d) -> const VectorX& { return d.g; }, kView)
-      .def_property_readonly("ddq", [](const Data& d) -> const VectorX& { return d.ddq; }, kView)
-      .def_property_readonly("com", [](const Data& d) -> const Vector3& { return d.com; }, kView)
-      .def_property_readonly("Jcom", [](const Data& d) -> const Eigen::Matrix<double, 3, Eigen::Dynamic>& { return d.Jcom; },
-                             kView);
+      .def_property_readonly(
+          "tau", [](const Data& d) -> const VectorX& { return d.tau; }, kView)
+      .def_property_readonly(
+          "M", [](const Data& d) -> const MatrixX& { return d.M; }, kView)
+      .def_property_readonly(
+          "nle", [](const Data& d) -> const VectorX& { return d.nle; }, kView)
+      .def_property_readonly(
+          "g", [](const Data& d) -> const VectorX& { return d.g; }, kView)
+      .def_property_readonly(
+          "ddq", [](const Data& d) -> const VectorX& { return d.ddq; }, kView)
+      .def_property_readonly(
+          "com", [](const Data& d) -> const Vector3& { return d.com; }, kView)
+      .def_property_readonly(
+          "Jcom", [](const Data& d) -> const Eigen::Matrix<double, 3, Eigen::Dynamic>& { return d.Jcom; }, kView);
 
-  m.def("load_urdf", [](const std::string& path, bool floating_base, bool strict,
-                        const std::vector<std::string>& joint_order) {
-          return loadUrdf(path, urdfOptions(floating_base, strict, joint_order));
-        },
-        py::arg("path"), py::arg("floating_base") = false, py::arg("strict") = false,
-        py::arg("joint_order") = std::vector<std::string>{},
-        "Loads a URDF as a tree. floating_base adds a free flyer (q: x y z qx qy qz qw, v: body twist).");
-  m.def("load_urdf_string", [](const std::string& xml, const std::string& source_name, bool floating_base,
-                               bool strict) { return loadUrdfString(xml, source_name, urdfOptions(floating_base, strict, {})); },
-        py::arg("xml"), py::arg("source_name") = "<string>", py::arg("floating_base") = false,
-        py::arg("strict") = false);
+  m.def(
+      "load_urdf",
+      [](const std::string& path, bool floating_base, bool strict, const std::vector<std::string>& joint_order) {
+        return loadUrdf(path, urdfOptions(floating_base, strict, joint_order));
+      },
+      py::arg("path"), py::arg("floating_base") = false, py::arg("strict") = false,
+      py::arg("joint_order") = std::vector<std::string>{},
+      "Loads a URDF as a tree. floating_base adds a free flyer (q: x y z qx qy qz qw, v: body twist).");
+  m.def(
+      "load_urdf_string",
+      [](const std::string& xml, const std::string& source_name, bool floating_base, bool strict) {
+        return loadUrdfString(xml, source_name, urdfOptions(floating_base, strict, {}));
+      },
+      py::arg("xml"), py::arg("source_name") = "<string>", py::arg("floating_base") = false, py::arg("strict") = false);
 
-  m.def("integrate", [](const Model& mo, Ref q, Ref v, double dt) { return integrate(mo, q, v, dt); },
-        py::arg("model"), py::arg("q"), py::arg("v"), py::arg("dt") = 1.0, "q ⊕ v dt on the configuration space");
+  m.def(
+      "integrate", [](const Model& mo, Ref q, Ref v, double dt) { return integrate(mo, q, v, dt); }, py::arg("model"),
+      py::arg("q"), py::arg("v"), py::arg("dt") = 1.0, "q ⊕ v dt on the configuration space");
   m.def("difference", &difference, py::arg("model"), py::arg("q0"), py::arg("q1"), "v with q0 ⊕ v = q1");
-  m.def("random_configuration", [](const Model& mo, unsigned seed) {
-          std::mt19937 rng(seed);
-          return randomConfiguration(mo, rng);
-        },
-        py::arg("model"), py::arg("seed") = 0u);
+  m.def(
+      "random_configuration",
+      [](const Model& mo, unsigned seed) {
+        std::mt19937 rng(seed);
+        return randomConfiguration(mo, rng);
+      },
+      py::arg("model"), py::arg("seed") = 0u);
 
-  m.def("forward_kinematics", [](const Model& mo, Data& d, Ref q, std::optional<VectorX> v, std::optional<VectorX> a) {
-          if (a && !v) throw Error("forward_kinematics: a needs v");
-          if (a) forwardKinematics(mo, d, q, *v, *a);
-          else if (v) forwardKinematics(mo, d, q, *v);
-          else forwardKinematics(mo, d, q);
-          updateFramePlacements(mo, d);
-        },
-        py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v") = py::none(), py::arg("a") = py::none(),
-        "Body poses (and twists, accelerations) and every frame's placement at q.");
-  m.def("frame_placement", [](const Model& mo, const Data& d, const py::object& frame) {
-          return homogeneous(framePlacement(mo, d, frameArg(mo, frame)));
-        },
-        py::arg("model"), py::arg("data"), py::arg("frame"),
-        "4x4 pose of a frame in the world [m], after forward_kinematics.");
-  m.def("frame_velocity", [](const Model& mo, const Data& d, const py::object& frame, ReferenceFrame ref) {
-          return frameVelocity(mo, d, frameArg(mo, frame), ref).toVector();
-        },
-        py::arg("model"), py::arg("data"), py::arg("frame"), py::arg("ref") = ReferenceFrame::WorldAligned,
-        "Twist (ω [rad/s], v [m/s]) of a frame, after forward_kinematics with v.");
-  m.def("frame_jacobian", [](const Model& mo, Data& d, Ref q, const py::object& frame, ReferenceFrame ref) {
+  m.def(
+      "forward_kinematics",
+      [](const Model& mo, Data& d, Ref q, std::optional<VectorX> v, std::optional<VectorX> a) {
+        if (a && !v) throw Error("forward_kinematics: a needs v");
+        if (a)
+          forwardKinematics(mo, d, q, *v, *a);
+        else if (v)
+          forwardKinematics(mo, d, q, *v);
+        else
           forwardKinematics(mo, d, q);
-          Matrix6X J = Matrix6X::Zero(6, mo.nv);
-          frameJacobian(mo, d, frameArg(mo, frame), ref, J);
-          return J;
-        },
-        py::arg("model"), py::arg("data"), py::arg("q"), py::arg("frame"), py::arg("ref") = ReferenceFrame::WorldAligned,
-        "6 x nv Jacobian: twist (ω, v) of the frame = J v, in the coordinates of ref.");
+        updateFramePlacements(mo, d);
+      },
+      py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v") = py::none(), py::arg("a") = py::none(),
+      "Body poses (and twists, accelerations) and every frame's placement at q.");
+  m.def(
+      "frame_placement",
+      [](const Model& mo, const Data& d, const py::object& frame) {
+        return homogeneous(framePlacement(mo, d, frameArg(mo, frame)));
+      },
+      py::arg("model"), py::arg("data"), py::arg("frame"),
+      "4x4 pose of a frame in the world [m], after forward_kinematics.");
+  m.def(
+      "frame_velocity",
+      [](const Model& mo, const Data& d, const py::object& frame, ReferenceFrame ref) {
+        return frameVelocity(mo, d, frameArg(mo, frame), ref).toVector();
+      },
+      py::arg("model"), py::arg("data"), py::arg("frame"), py::arg("ref") = ReferenceFrame::WorldAligned,
+      "Twist (ω [rad/s], v [m/s]) of a frame, after forward_kinematics with v.");
+  m.def(
+      "frame_jacobian",
+      [](const Model& mo, Data& d, Ref q, const py::object& frame, ReferenceFrame ref) {
+        forwardKinematics(mo, d, q);
+        Matrix6X J = Matrix6X::Zero(6, mo.nv);
+        frameJacobian(mo, d, frameArg(mo, frame), ref, J);
+        return J;
+      },
+      py::arg("model"), py::arg("data"), py::arg("q"), py::arg("frame"), py::arg("ref") = ReferenceFrame::WorldAligned,
+      "6 x nv Jacobian: twist (ω, v) of the frame = J v, in the coordinates of ref.");
 
-  m.def("rnea", [](const Model& mo, Data& d, Ref q, Ref v, Ref a, const std::optional<MatrixX>& f_ext) -> const VectorX& {
-          const auto f = externalForces(mo, f_ext);
-          return rnea(mo, d, q, v, a, f ? &*f : nullptr);
-        },
-        py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), py::arg("a"), py::arg("f_ext") = py::none(),
-        py::return_value_policy::reference, py::keep_alive<0, 2>(),
-        "Inverse dynamics τ = M a + C v + g − Σ Jᵀ W_ext [N m, N]; a view of data.tau. f_ext: (nbodies, 6) wrenches "
-        "(n, f) on each body in its own frame.");
+  m.def(
+      "rnea",
+      [](const Model& mo, Data& d, Ref q, Ref v, Ref a, const std::optional<MatrixX>& f_ext) -> const VectorX& {
+        const auto f = externalForces(mo, f_ext);
+        return rnea(mo, d, q, v, a, f ? &*f : nullptr);
+      },
+      py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), py::arg("a"), py::arg("f_ext") = py::none(),
+      py::return_value_policy::reference, py::keep_alive<0, 2>(),
+      "Inverse dynamics τ = M a + C v + g − Σ Jᵀ W_ext [N m, N]; a view of data.tau. f_ext: (nbodies, 6) wrenches "
+      "(n, f) on each body in its own frame.");
   m.def("nonlinear_effects", &nonLinearEffects, py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"),
         py::return_value_policy::reference, py::keep_alive<0, 2>(), "C(q, v) v + g(q); a view of data.nle");
   m.def("generalized_gravity", &generalizedGravity, py::arg("model"), py::arg("data"), py::arg("q"),
         py::return_value_policy::reference, py::keep_alive<0, 2>(), "g(q) [N m, N]; a view of data.g");
   m.def("crba", &crba, py::arg("model"), py::arg("data"), py::arg("q"), py::return_value_policy::reference,
         py::keep_alive<0, 2>(), "Joint-space inertia M(q) (symmetric, nv x nv); a view of data.M");
-  m.def("aba", [](const Model& mo, Data& d, Ref q, Ref v, Ref tau, const std::optional<MatrixX>& f_ext) -> const VectorX& {
-          const auto f = externalForces(mo, f_ext);
-          return aba(mo, d, q, v, tau, f ? &*f : nullptr);
-        },
-        py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), py::arg("tau"), py::arg("f_ext") = py::none(),
-        py::return_value_policy::reference, py::keep_alive<0, 2>(),
-        "Forward dynamics by the articulated-body algorithm; a view of data.ddq.");
-  m.def("center_of_mass", [](const Model& mo, Data& d, Ref q) -> Vector3 { return centerOfMass(mo, d, q); },
-        py::arg("model"), py::arg("data"), py::arg("q"), "centre of mass in the world [m]");
+  m.def(
+      "aba",
+      [](const Model& mo, Data& d, Ref q, Ref v, Ref tau, const std::optional<MatrixX>& f_ext) -> const VectorX& {
+        const auto f = externalForces(mo, f_ext);
+        return aba(mo, d, q, v, tau, f ? &*f : nullptr);
+      },
+      py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), py::arg("tau"), py::arg("f_ext") = py::none(),
+      py::return_value_policy::reference, py::keep_alive<0, 2>(),
+      "Forward dynamics by the articulated-body algorithm; a view of data.ddq.");
+  m.def(
+      "center_of_mass", [](const Model& mo, Data& d, Ref q) -> Vector3 { return centerOfMass(mo, d, q); },
+      py::arg("model"), py::arg("data"), py::arg("q"), "centre of mass in the world [m]");
   m.def("jacobian_center_of_mass", &jacobianCenterOfMass, py::arg("model"), py::arg("data"), py::arg("q"),
         py::return_value_policy::reference, py::keep_alive<0, 2>(), "3 x nv: ċom = J v; a view of data.Jcom");
   m.def("kinetic_energy", &kineticEnergy, py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), "[J]");

@@ -36,8 +36,8 @@ void bindErrors(py::module_& m) {
                          "Every spindle failure. Attributes: file, element, reason (the C++ spindle::Error).");
   g_parse_error = newException(m, "ParseError", g_error, "A file could not be read or is malformed.");
   g_model_error = newException(m, "ModelError", g_error, "A model is inconsistent, or a name is unknown.");
-  g_numerical_error = newException(m, "NumericalError", g_error,
-                                   "Outside a workspace, singular, or a solve did not converge.");
+  g_numerical_error =
+      newException(m, "NumericalError", g_error, "Outside a workspace, singular, or a solve did not converge.");
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

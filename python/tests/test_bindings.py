@@ -185,3 +185,20 @@ def test_errors_become_python_exceptions_with_the_same_messages(tmp_path):
     with pytest.raises(spindle.Error, match="f_ext"):
         spindle.inverse_statics(hm, hd, [0.5], np.zeros((2, 6)))
     assert issubclass(spindle.NumericalError, spindle.Error) and issubclass(spindle.Error, RuntimeError)
+
+
+def test_forward_dynamics_methods_agree(hybrid):
+    name, hm, files, y = hybrid
+    hd = spindle.HybridData(hm)
+    yd, tau_u = RNG.uniform(-1, 1, hm.m), RNG.uniform(-50, 50, hm.p)
+    results = {m: np.array(spindle.forward_dynamics(hm, hd, y, yd, tau_u, method=m))
+               for m in spindle.FORWARD_DYNAMICS_METHODS}
+    for m, ydd in results.items():
+        assert rel(ydd, results["direct"]) < 1e-9, m
+    with pytest.raises(spindle.Error, match="direct"):
+        spindle.forward_dynamics(hm, hd, y, yd, tau_u, method="fastest")
+    assert spindle.automatic_forward_dynamics_method(hm) in spindle.FORWARD_DYNAMICS_METHODS
+    # The factorised inverse applied to H_y's columns gives the identity.
+    Hy = np.array(spindle.independent_mass_matrix(hm, hd, y))
+    X = np.column_stack([spindle.apply_inverse_independent_mass_matrix(hm, hd, y, Hy[:, k]) for k in range(hm.m)])
+    assert np.abs(X - np.eye(hm.m)).max() < 1e-10

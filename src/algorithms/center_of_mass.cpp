@@ -1,7 +1,7 @@
 #include "spindle/algorithms/center_of_mass.hpp"
 
-#include "spindle/algorithms/kinematics.hpp"
 #include "joint_calc.hpp"
+#include "spindle/algorithms/kinematics.hpp"
 
 namespace spindle {
 
@@ -41,8 +41,7 @@ const Vector3& centerOfMass(const Model& model, Data& data, ConstVectorRef q, Co
   return data.com;
 }
 
-const Eigen::Matrix<double, 3, Eigen::Dynamic>& jacobianCenterOfMass(const Model& model, Data& data,
-                                                                     ConstVectorRef q) {
+const Eigen::Matrix<double, 3, Eigen::Dynamic>& jacobianCenterOfMass(const Model& model, Data& data, ConstVectorRef q) {
   forwardKinematics(model, data, q);
   for (int i = 0; i < model.nbodies; ++i) {
     data.subtree_mass[i] = 0.0;

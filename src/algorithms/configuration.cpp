@@ -12,7 +12,8 @@ Quaternion quatAt(ConstVectorRef q, int iq) { return Quaternion(q[iq + 6], q[iq 
 
 void integrate(const Model& model, ConstVectorRef q, ConstVectorRef v, double dt, Eigen::Ref<VectorX> q_out) {
   for (int i = 1; i < model.nbodies; ++i) {
-    const int iq = model.idx_q[i], iv = model.idx_v[i];
+    const int iq = model.idx_q[i];
+    const int iv = model.idx_v[i];
     if (model.joint_type[i] != JointType::Floating) {
       q_out[iq] = q[iq] + dt * v[iv];
       continue;
@@ -39,7 +40,8 @@ VectorX integrate(const Model& model, ConstVectorRef q, ConstVectorRef v, double
 VectorX difference(const Model& model, ConstVectorRef q0, ConstVectorRef q1) {
   VectorX d(model.nv);
   for (int i = 1; i < model.nbodies; ++i) {
-    const int iq = model.idx_q[i], iv = model.idx_v[i];
+    const int iq = model.idx_q[i];
+    const int iv = model.idx_v[i];
     if (model.joint_type[i] != JointType::Floating) {
       d[iv] = q1[iq] - q0[iq];
       continue;
@@ -79,26 +81,34 @@ VectorX randomConfiguration(const Model& model, std::mt19937& rng) {
 }
 
 void checkConfiguration(const Model& model, ConstVectorRef q, double tol) {
-  if (q.size() != model.nq)
-    throw Error("", "q", "has " + std::to_string(q.size()) + " entries, model '" + model.name + "' needs " +
-                             std::to_string(model.nq));
-  for (int k = 0; k < model.nq; ++k)
+  if (q.size() != model.nq) {
+    throw Error(
+        "", "q",
+        "has " + std::to_string(q.size()) + " entries, model '" + model.name + "' needs " + std::to_string(model.nq));
+  }
+  for (int k = 0; k < model.nq; ++k) {
     if (!std::isfinite(q[k])) throw NumericalError("", "q[" + std::to_string(k) + "]", "is not finite");
+  }
   for (int i = 1; i < model.nbodies; ++i) {
     if (model.joint_type[i] != JointType::Floating) continue;
     const double n = q.segment<4>(model.idx_q[i] + 3).norm();
-    if (std::abs(n - 1.0) > tol)
+    if (std::abs(n - 1.0) > tol) {
       throw Error("", "q (joint '" + model.joint_name[i] + "')",
                   "quaternion has norm " + std::to_string(n) + ", expected a unit quaternion");
+    }
   }
 }
 
 void checkTangent(const Model& model, ConstVectorRef v, const char* what) {
-  if (v.size() != model.nv)
-    throw Error("", what, "has " + std::to_string(v.size()) + " entries, model '" + model.name + "' needs " +
-                              std::to_string(model.nv));
-  for (int k = 0; k < model.nv; ++k)
-    if (!std::isfinite(v[k])) throw NumericalError("", std::string(what) + "[" + std::to_string(k) + "]", "is not finite");
+  if (v.size() != model.nv) {
+    throw Error(
+        "", what,
+        "has " + std::to_string(v.size()) + " entries, model '" + model.name + "' needs " + std::to_string(model.nv));
+  }
+  for (int k = 0; k < model.nv; ++k) {
+    if (!std::isfinite(v[k]))
+      throw NumericalError("", std::string(what) + "[" + std::to_string(k) + "]", "is not finite");
+  }
 }
 
 }  // namespace spindle

@@ -33,8 +33,9 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
     const int p = model.parent[i];
     if (p > 0) data.Ycrb[p] += data.Ycrb[i].transformedBy(data.X_parent[i]);
   }
-  for (int c = 0; c < model.nv; ++c)
+  for (int c = 0; c < model.nv; ++c) {
     for (int r = c + 1; r < model.nv; ++r) M(r, c) = M(c, r);
+  }
   M.diagonal() += model.armature;
   return M;
 }

@@ -17,15 +17,9 @@ void frameJacobian(const Model& model, const Data& data, int frame, ReferenceFra
       const Motion s_space = data.oMi[j].act(detail::subspaceColumn(model, data, j, k));
       Motion col;
       switch (ref) {
-        case ReferenceFrame::Space:
-          col = s_space;
-          break;
-        case ReferenceFrame::Body:
-          col = oMf.actInv(s_space);
-          break;
-        case ReferenceFrame::WorldAligned:
-          col = Motion(s_space.w, s_space.v + s_space.w.cross(oMf.p));
-          break;
+        case ReferenceFrame::Space: col = s_space; break;
+        case ReferenceFrame::Body: col = oMf.actInv(s_space); break;
+        case ReferenceFrame::WorldAligned: col = Motion(s_space.w, s_space.v + s_space.w.cross(oMf.p)); break;
       }
       J.col(iv + k).head<3>() = col.w;
       J.col(iv + k).tail<3>() = col.v;

@@ -10,7 +10,9 @@ namespace spindle::detail {
 
 /// Rotation about a unit axis by angle q (Rodrigues).
 inline Matrix3 axisRotation(const Vector3& a, double q) {
-  const double s = std::sin(q), c = std::cos(q), t = 1.0 - c;
+  const double s = std::sin(q);
+  const double c = std::cos(q);
+  const double t = 1.0 - c;
   Matrix3 R;
   R << c + t * a.x() * a.x(), t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),
       t * a.x() * a.y() + s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() - s * a.x(),
@@ -48,8 +50,9 @@ inline void jointPlacement(const Model& model, Data& data, int i, const QVec& q)
 template <typename VVec>
 inline Motion jointVelocity(const Model& model, const Data& data, int i, const VVec& v) {
   const int iv = model.idx_v[i];
-  if (model.joint_type[i] == JointType::Floating)
+  if (model.joint_type[i] == JointType::Floating) {
     return Motion(Vector3(v[iv], v[iv + 1], v[iv + 2]), Vector3(v[iv + 3], v[iv + 4], v[iv + 5]));
+  }
   return data.S[i] * v[iv];
 }
 
@@ -57,10 +60,11 @@ inline Motion jointVelocity(const Model& model, const Data& data, int i, const V
 inline Motion subspaceColumn(const Model& model, const Data& data, int i, int k) {
   if (model.joint_type[i] != JointType::Floating) return data.S[i];
   Motion S;
-  if (k < 3)
+  if (k < 3) {
     S.w[k] = 1.0;
-  else
+  } else {
     S.v[k - 3] = 1.0;
+  }
   return S;
 }
 

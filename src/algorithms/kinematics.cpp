@@ -43,8 +43,9 @@ void forwardKinematicsBias(const Model& model, Data& data, ConstVectorRef q, Con
 }
 
 void updateFramePlacements(const Model& model, Data& data) {
-  for (std::size_t k = 0; k < model.frames.size(); ++k)
+  for (std::size_t k = 0; k < model.frames.size(); ++k) {
     data.oMf[k] = data.oMi[model.frames[k].body] * model.frames[k].placement;
+  }
 }
 
 SE3 framePlacement(const Model& model, const Data& data, int frame) {
@@ -54,7 +55,7 @@ SE3 framePlacement(const Model& model, const Data& data, int frame) {
 
 Motion frameVelocity(const Model& model, const Data& data, int frame, ReferenceFrame ref) {
   const Frame& f = model.frames[frame];
-  const Motion v_frame = f.placement.actInv(data.v[f.body]);
+  Motion v_frame = f.placement.actInv(data.v[f.body]);  // not const: `return v_frame` moves
   if (ref == ReferenceFrame::Body) return v_frame;
   const SE3 oMf = data.oMi[f.body] * f.placement;
   if (ref == ReferenceFrame::Space) return oMf.act(v_frame);
@@ -63,7 +64,7 @@ Motion frameVelocity(const Model& model, const Data& data, int frame, ReferenceF
 
 Motion frameAcceleration(const Model& model, const Data& data, int frame, ReferenceFrame ref) {
   const Frame& f = model.frames[frame];
-  const Motion a_frame = f.placement.actInv(data.a[f.body]);
+  Motion a_frame = f.placement.actInv(data.a[f.body]);  // not const: `return a_frame` moves
   if (ref == ReferenceFrame::Body) return a_frame;
   const SE3 oMf = data.oMi[f.body] * f.placement;
   // d/dt (Ad_T V_b) = Ad_T (V̇_b + ad_{V_b} V_b) = Ad_T V̇_b.

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <string>
 
+#include "small_inverse.hpp"
 #include "spindle/algorithms/center_of_mass.hpp"
 #include "spindle/algorithms/crba.hpp"
 #include "spindle/algorithms/jacobian.hpp"
-#include "small_inverse.hpp"
 #include "spindle/error.hpp"
 
 namespace spindle {
@@ -20,7 +20,7 @@ void factorActuatorJacobians(const HybridModel& hm, HybridData& hd) {
     const Submechanism& mod = *hm.modules[i];
     if (mod.p() == 0) continue;
     const MatrixX& Gu = hd.modules[i].Gu;
-    double rc;
+    double rc = 0.0;
     if (mod.p() == mod.m()) {
       rc = detail::invertSmall(Gu, hd.Gu_solve[i], hd.Gu_work[i]);
     } else {
@@ -32,11 +32,12 @@ void factorActuatorJacobians(const HybridModel& hm, HybridData& hd) {
     // scale of the module's own G (the lambda's dead centre has G_u → 0 while G stays finite).
     const double inv_norm = hd.Gu_solve[i].cwiseAbs().colwise().sum().maxCoeff();
     const double g_scale = std::max(1.0, hd.modules[i].G.cwiseAbs().maxCoeff());
-    if (!(rc > 1e-12) || !(inv_norm * g_scale * 1e-6 < 1.0))
+    if (!(rc > 1e-12) || !(inv_norm * g_scale * 1e-6 < 1.0)) {
       throw NumericalError(hm.submechanism_file, "module '" + mod.spec().label() + "'",
                            "actuator Jacobian G_u is singular (reciprocal condition " + std::to_string(rc) +
                                ", |G_u^-1| = " + std::to_string(inv_norm) +
                                "): the actuators cannot hold or move the mechanism here");
+    }
   }
 }
 
@@ -66,9 +67,10 @@ void solveActuated(HybridData& hd, int i, const X& x, Y&& out) {
 }
 
 void closeLoops(const HybridModel& hm, HybridData& hd, ConstVectorRef y, ConstVectorRef yd) {
-  if (y.size() != hm.nqy || yd.size() != hm.m)
-    throw Error(hm.submechanism_file, "y/ẏ", "expected " + std::to_string(hm.nqy) + " positions and " +
-                                                 std::to_string(hm.m) + " velocities");
+  if (y.size() != hm.nqy || yd.size() != hm.m) {
+    throw Error(hm.submechanism_file, "y/ẏ",
+                "expected " + std::to_string(hm.nqy) + " positions and " + std::to_string(hm.m) + " velocities");
+  }
   for (int i = 0; i < hm.moduleCount(); ++i) {
     const Submechanism& mod = *hm.modules[i];
     ModuleState& s = hd.modules[i];
@@ -115,8 +117,7 @@ void assembleHy(const HybridModel& hm, HybridData& hd) {
   const MatrixX& M = hd.tree.M;
   for (int j = 0; j < hm.moduleCount(); ++j) {
     const Submechanism& mj = *hm.modules[j];
-    hd.MG.middleCols(hm.yd_offset[j], mj.m()).noalias() =
-        M.middleCols(hm.v_offset[j], mj.n()) * hd.modules[j].G;
+    hd.MG.middleCols(hm.yd_offset[j], mj.m()).noalias() = M.middleCols(hm.v_offset[j], mj.n()) * hd.modules[j].G;
   }
   for (int i = 0; i < hm.moduleCount(); ++i) {
     const Submechanism& mi = *hm.modules[i];
@@ -139,8 +140,10 @@ void solveForwardDynamics(const HybridModel& hm, HybridData& hd, ConstVectorRef 
   hd.tmp_n = rnea(hm.tree, hd.tree, hd.q, hd.qd, hd.qdd, f_ext);
   projectToIndependent(hm, hd, hd.tmp_n, hd.bias_y);
   hd.Hy_llt.compute(hd.Hy);
-  if (hd.Hy_llt.info() != Eigen::Success)
-    throw NumericalError(hm.submechanism_file, "forward dynamics", "the independent-joint mass matrix GᵀMG is not positive definite");
+  if (hd.Hy_llt.info() != Eigen::Success) {
+    throw NumericalError(hm.submechanism_file, "forward dynamics",
+                         "the independent-joint mass matrix GᵀMG is not positive definite");
+  }
   hd.rhs = hd.tau_y - hd.bias_y;
   hd.Hy_llt.solveInPlace(hd.rhs);
   propagate(hm, hd, hd.rhs);
@@ -153,9 +156,11 @@ void systemState(const HybridModel& hm, HybridData& hd, ConstVectorRef y, ConstV
   propagate(hm, hd, ydd);
 }
 
-void forwardSystemState(const HybridModel& hm, HybridData& hd, ConstVectorRef u, ConstVectorRef ud, ConstVectorRef udd) {
-  if (u.size() != hm.p || ud.size() != hm.p || udd.size() != hm.p)
+void forwardSystemState(const HybridModel& hm, HybridData& hd, ConstVectorRef u, ConstVectorRef ud,
+                        ConstVectorRef udd) {
+  if (u.size() != hm.p || ud.size() != hm.p || udd.size() != hm.p) {
     throw Error(hm.submechanism_file, "u", "expected " + std::to_string(hm.p) + " actuator values");
+  }
   for (int i = 0; i < hm.moduleCount(); ++i) {
     const Submechanism& mod = *hm.modules[i];
     if (mod.p() == 0) continue;
@@ -199,7 +204,8 @@ void actuatorForcesFromIndependent(const HybridModel& hm, HybridData& hd, ConstV
 
 void forwardDynamics(const HybridModel& hm, HybridData& hd, ConstVectorRef y, ConstVectorRef yd, ConstVectorRef tau_u,
                      const ExternalForces* f_ext) {
-  if (tau_u.size() != hm.p) throw Error(hm.submechanism_file, "τ_u", "expected " + std::to_string(hm.p) + " actuator forces");
+  if (tau_u.size() != hm.p)
+    throw Error(hm.submechanism_file, "τ_u", "expected " + std::to_string(hm.p) + " actuator forces");
   closeLoops(hm, hd, y, yd);
   // τ_y = G_uᵀ τ_u: the actuators' power equals the independent joints' power.
   for (int i = 0; i < hm.moduleCount(); ++i) {
@@ -237,9 +243,10 @@ const MatrixX& actuationMassMatrix(const HybridModel& hm, HybridData& hd, ConstV
   for (int i = 0; i < hm.moduleCount(); ++i) {
     const Submechanism& mod = *hm.modules[i];
     if (mod.p() == 0) continue;
-    if (mod.p() != mod.m())
+    if (mod.p() != mod.m()) {
       throw ModelError(hm.submechanism_file, "module '" + mod.spec().label() + "'",
                        "the actuation-space inertia needs a square G_u (redundant actuation has no unique one)");
+    }
     rightSolveGu(hd, i, mod.m(), hd.Hu.middleCols(hm.yd_offset[i], mod.m()));
   }
   for (int i = 0; i < hm.moduleCount(); ++i) {
@@ -253,7 +260,8 @@ const MatrixX& actuationMassMatrix(const HybridModel& hm, HybridData& hd, ConstV
   return hd.Hu;
 }
 
-void frameJacobianIndependent(const HybridModel& hm, HybridData& hd, int frame, ReferenceFrame ref, Eigen::Ref<Matrix6X> Jy) {
+void frameJacobianIndependent(const HybridModel& hm, HybridData& hd, int frame, ReferenceFrame ref,
+                              Eigen::Ref<Matrix6X> Jy) {
   forwardKinematics(hm.tree, hd.tree, hd.q);
   frameJacobian(hm.tree, hd.tree, frame, ref, hd.tree.J);
   for (int i = 0; i < hm.moduleCount(); ++i) {
@@ -262,23 +270,28 @@ void frameJacobianIndependent(const HybridModel& hm, HybridData& hd, int frame, 
   }
 }
 
-void frameJacobianActuation(const HybridModel& hm, HybridData& hd, int frame, ReferenceFrame ref, Eigen::Ref<Matrix6X> Ju) {
+void frameJacobianActuation(const HybridModel& hm, HybridData& hd, int frame, ReferenceFrame ref,
+                            Eigen::Ref<Matrix6X> Ju) {
   frameJacobianIndependent(hm, hd, frame, ref, Ju);
   factorActuatorJacobians(hm, hd);
   for (int i = 0; i < hm.moduleCount(); ++i) {
     const Submechanism& mod = *hm.modules[i];
     if (mod.p() == 0) continue;
-    if (mod.p() != mod.m())
-      throw ModelError(hm.submechanism_file, "module '" + mod.spec().label() + "'", "actuation-space Jacobian needs a square G_u");
+    if (mod.p() != mod.m()) {
+      throw ModelError(hm.submechanism_file, "module '" + mod.spec().label() + "'",
+                       "actuation-space Jacobian needs a square G_u");
+    }
     rightSolveGu(hd, i, mod.m(), Ju.middleCols(hm.yd_offset[i], mod.m()));
   }
 }
 
-void comJacobianIndependent(const HybridModel& hm, HybridData& hd, Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> Jy) {
+void comJacobianIndependent(const HybridModel& hm, HybridData& hd,
+                            Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> Jy) {
   jacobianCenterOfMass(hm.tree, hd.tree, hd.q);
   for (int i = 0; i < hm.moduleCount(); ++i) {
     const Submechanism& mod = *hm.modules[i];
-    Jy.middleCols(hm.yd_offset[i], mod.m()).noalias() = hd.tree.Jcom.middleCols(hm.v_offset[i], mod.n()) * hd.modules[i].G;
+    Jy.middleCols(hm.yd_offset[i], mod.m()).noalias() =
+        hd.tree.Jcom.middleCols(hm.v_offset[i], mod.n()) * hd.modules[i].G;
   }
 }
 

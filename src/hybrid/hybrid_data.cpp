@@ -37,6 +37,7 @@ HybridData::HybridData(const HybridModel& model)
     Gu_normal.push_back(MatrixX::Zero(mod->m(), mod->m()));
     Gu_normal_inv.push_back(MatrixX::Zero(mod->m(), mod->m()));
   }
+  embedding.build(model);
 }
 
 }  // namespace spindle

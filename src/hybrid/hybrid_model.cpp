@@ -48,7 +48,8 @@ bool compareModuleGeometry(const Model& tree, const ModuleSpec& spec, std::vecto
     return true;
   }
   bool same = true;
-  Data dt(tree), dm(mod);
+  Data dt(tree);
+  Data dm(mod);
   forwardKinematics(tree, dt, tree.neutral());
   forwardKinematics(mod, dm, mod.neutral());
   const SE3 Tt0 = framePlacement(tree, dt, *base_tree).inverse();
@@ -56,17 +57,22 @@ bool compareModuleGeometry(const Model& tree, const ModuleSpec& spec, std::vecto
   for (const std::string& j : spec.spanning_tree) {
     const int bt = tree.jointIndex(j);
     int bm = -1;
-    for (int i = 1; i < mod.nbodies; ++i)
+    for (int i = 1; i < mod.nbodies; ++i) {
       if (mod.joint_name[i] == j) bm = i;
+    }
     if (bm < 0) {
-      warnings.push_back(who + ": joint '" + j + "' is not in " + baseName(spec.file_path));
+      warnings.push_back(
+          std::string(who).append(": joint '").append(j).append("' is not in ").append(baseName(spec.file_path)));
       same = false;
       continue;
     }
-    const SE3 a = Tt0 * dt.oMi[bt], b = Tm0 * dm.oMi[bm];
-    const double dp = (a.p - b.p).norm(), dR = (a.R - b.R).norm();
+    const SE3 a = Tt0 * dt.oMi[bt];
+    const SE3 b = Tm0 * dm.oMi[bm];
+    const double dp = (a.p - b.p).norm();
+    const double dR = (a.R - b.R).norm();
     const double dax = (a.R * tree.axis[bt] - b.R * mod.axis[bm]).norm();
-    if (dp > kGeometryTolerance || dR > kGeometryTolerance || dax > kGeometryTolerance || tree.joint_type[bt] != mod.joint_type[bm]) {
+    if (dp > kGeometryTolerance || dR > kGeometryTolerance || dax > kGeometryTolerance ||
+        tree.joint_type[bt] != mod.joint_type[bm]) {
       std::ostringstream msg;
       msg << who << ": joint '" << j << "' differs between " << baseName(spec.file_path) << " and the spanning tree "
           << "(position by " << dp << " m, axis by " << dax << ")";
@@ -80,8 +86,9 @@ bool compareModuleGeometry(const Model& tree, const ModuleSpec& spec, std::vecto
 }  // namespace
 
 int HybridModel::moduleIndex(const std::string& name) const {
-  for (int i = 0; i < moduleCount(); ++i)
+  for (int i = 0; i < moduleCount(); ++i) {
     if (modules[i]->spec().name == name || modules[i]->spec().contextual_name == name) return i;
+  }
   throw ModelError(submechanism_file, "module '" + name + "'", "no such module");
 }
 
@@ -91,7 +98,11 @@ VectorX HybridModel::neutralY() const {
   return y;
 }
 
-HybridModel loadHybridModel(const std::string& urdf, const std::string& yml, const HybridOptions& options) {
+// The loader's steps in order (read, match the modules to the URDF, build them, check), each
+// failure with its own named ModelError.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
+HybridModel loadHybridModel(const std::string& urdf, const std::string& submechanisms, const HybridOptions& options) {
+  const std::string& yml = submechanisms;
   const SubmechanismFile file = loadSubmechanismFile(yml);
   if (file.modules.empty()) throw ParseError(yml, "submechanisms", "lists no module");
 
@@ -107,22 +118,27 @@ HybridModel loadHybridModel(const std::string& urdf, const std::string& yml, con
   for (std::size_t k = 0; k < file.modules.size(); ++k) {
     const ModuleSpec& s = file.modules[k];
     const bool ff = classifyModuleType(s.type) == ModuleKind::FreeFlyer;
-    if (ff && k != 0) throw ModelError(yml, "module '" + s.label() + "'", "a free-flyer (3T+3R) module must come first");
-    if (ff && !s.spanning_tree.empty() && !urdf_joints.count(s.spanning_tree.front())) {
+    if (ff && k != 0)
+      throw ModelError(yml, "module '" + s.label() + "'", "a free-flyer (3T+3R) module must come first");
+    if (ff && !s.spanning_tree.empty() && !urdf_joints.contains(s.spanning_tree.front())) {
       add_free_flyer = true;
       continue;
     }
     for (const std::string& j : s.spanning_tree) {
-      if (!urdf_joints.count(j))
-        throw ModelError(yml, "module '" + s.label() + "'", "joint '" + j + "' is not a movable joint of " + baseName(urdf));
-      if (owner.count(j))
+      if (!urdf_joints.contains(j)) {
+        throw ModelError(yml, "module '" + s.label() + "'",
+                         "joint '" + j + "' is not a movable joint of " + baseName(urdf));
+      }
+      if (owner.contains(j)) {
         throw ModelError(yml, "joint '" + j + "'", "is in module '" + owner[j] + "' and in module '" + s.label() + "'");
+      }
       owner[j] = s.label();
       order.push_back(j);
     }
   }
-  for (const std::string& j : urdf_joints)
-    if (!owner.count(j)) throw ModelError(yml, "joint '" + j + "' of " + baseName(urdf), "is in no module");
+  for (const std::string& j : urdf_joints) {
+    if (!owner.contains(j)) throw ModelError(yml, "joint '" + j + "' of " + baseName(urdf), "is in no module");
+  }
 
   HybridModel hm;
   hm.urdf_file = urdf;
@@ -130,7 +146,9 @@ HybridModel loadHybridModel(const std::string& urdf, const std::string& yml, con
   UrdfOptions uo;
   uo.joint_order = order;
   uo.floating_base = add_free_flyer;
-  if (add_free_flyer) uo.floating_joint_name = file.modules.front().contextual_name.empty() ? "floating_base" : file.modules.front().contextual_name;
+  if (add_free_flyer)
+    uo.floating_joint_name =
+        file.modules.front().contextual_name.empty() ? "floating_base" : file.modules.front().contextual_name;
   try {
     hm.tree = loadUrdf(urdf, uo);
   } catch (const ModelError& e) {
@@ -138,9 +156,12 @@ HybridModel loadHybridModel(const std::string& urdf, const std::string& yml, con
   }
   hm.warnings = hm.tree.warnings;
 
-  int q_off = 0, v_off = 0, y_off = 0, yd_off = 0, u_off = 0;
-  for (std::size_t k = 0; k < file.modules.size(); ++k) {
-    const ModuleSpec& s = file.modules[k];
+  int q_off = 0;
+  int v_off = 0;
+  int y_off = 0;
+  int yd_off = 0;
+  int u_off = 0;
+  for (const ModuleSpec& s : file.modules) {
     SubmechanismPtr mod;
     const ModuleKind kind = classifyModuleType(s.type);
     if (kind == ModuleKind::FreeFlyer && !add_free_flyer) {
@@ -185,9 +206,11 @@ HybridModel loadHybridModel(const std::string& urdf, const std::string& yml, con
   hm.nqy = y_off;
   hm.m = yd_off;
   hm.p = u_off;
-  if (q_off != hm.tree.nq || v_off != hm.tree.nv)
-    throw ModelError(yml, "modules", "module sizes (" + std::to_string(v_off) + " DOF) do not add up to the spanning tree (" +
-                                         std::to_string(hm.tree.nv) + " DOF)");
+  if (q_off != hm.tree.nq || v_off != hm.tree.nv) {
+    throw ModelError(yml, "modules",
+                     "module sizes (" + std::to_string(v_off) + " DOF) do not add up to the spanning tree (" +
+                         std::to_string(hm.tree.nv) + " DOF)");
+  }
   if (options.strict && !hm.warnings.empty()) throw ModelError(yml, "strict mode", hm.warnings.front());
   return hm;
 }

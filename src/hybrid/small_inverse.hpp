@@ -17,8 +17,9 @@ double invertSmall(const MA& A, MI& inv, MW& work) {
   inv.setIdentity();
   for (int c = 0; c < n; ++c) {
     int piv = c;
-    for (int r = c + 1; r < n; ++r)
+    for (int r = c + 1; r < n; ++r) {
       if (std::abs(work(r, c)) > std::abs(work(piv, c))) piv = r;
+    }
     const double d = work(piv, c);
     if (!(std::abs(d) > 0.0)) return 0.0;
     if (piv != c) {

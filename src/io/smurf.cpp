@@ -20,14 +20,24 @@ namespace fs = std::filesystem;
 
 bool endsWithIgnoringCase(const std::string& s, const std::string& suffix) {
   if (s.size() < suffix.size()) return false;
-  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
-                    [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b)); });
+  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) {
+    return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+  });
 }
 
 bool isYamlName(const std::string& s) { return endsWithIgnoringCase(s, ".yml") || endsWithIgnoringCase(s, ".yaml"); }
 
 std::string lineElement(const YAML::Mark& mark) {
   return mark.is_null() ? std::string() : "line " + std::to_string(mark.line + 1);
+}
+
+/// Parses YAML text; a syntax error is a ParseError naming `path`.
+YAML::Node parseYamlText(const std::string& text, const std::string& path) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ParseError(path, lineElement(e.mark), "malformed YAML: " + e.msg);
+  }
 }
 
 /// Reads and parses a YAML file; every failure is a ParseError naming `path`.
@@ -39,11 +49,7 @@ YAML::Node loadYamlFile(const std::string& path) {
   if (!in) throw ParseError(path, "", "cannot open the file");
   std::ostringstream text;
   text << in.rdbuf();
-  try {
-    return YAML::Load(text.str());
-  } catch (const YAML::Exception& e) {
-    throw ParseError(path, lineElement(e.mark), "malformed YAML: " + e.msg);
-  }
+  return parseYamlText(text.str(), path);
 }
 
 std::string resolveRelativeTo(const std::string& smurf_path, const std::string& entry) {
@@ -66,8 +72,9 @@ std::vector<std::string> listedFiles(const YAML::Node& root, const std::string& 
   if (!files.IsSequence()) throw ParseError(path, lineElement(files.Mark()), "'files' must be a list of file names");
   std::vector<std::string> out;
   for (const YAML::Node& entry : files) {
-    if (!entry.IsScalar() || entry.Scalar().empty())
+    if (!entry.IsScalar() || entry.Scalar().empty()) {
       throw ParseError(path, lineElement(entry.Mark()), "an entry of 'files' is not a file name");
+    }
     out.push_back(resolveRelativeTo(path, entry.Scalar()));
   }
   return out;
@@ -86,25 +93,34 @@ SmurfFile readSmurf(const YAML::Node& root, const std::string& path) {
                            (smurf.submechanisms.empty() && isYamlName(file));
     if (!candidate) continue;
     if (!fs::exists(file, ec)) throw ParseError(path, "files", "listed file '" + file + "' was not found");
-    if (endsWithIgnoringCase(file, ".urdf")) smurf.urdf = file;
-    else if (hasSubmechanismsKey(file)) smurf.submechanisms = file;
+    if (endsWithIgnoringCase(file, ".urdf")) {
+      smurf.urdf = file;
+    } else if (hasSubmechanismsKey(file)) {
+      smurf.submechanisms = file;
+    }
   }
   if (smurf.urdf.empty()) throw ParseError(path, "files", "SMURF names no URDF (no entry ends in .urdf)");
-  if (smurf.submechanisms.empty())
+  if (smurf.submechanisms.empty()) {
     throw ParseError(path, "files", "SMURF names no submechanism file (no listed YAML file has a 'submechanisms' key)");
+  }
   return smurf;
 }
 
-}  // namespace
-
-SmurfFile loadSmurf(const std::string& path) {
-  const YAML::Node root = loadYamlFile(path);
+SmurfFile readSmurfChecked(const YAML::Node& root, const std::string& path) {
   try {
     return readSmurf(root, path);
   } catch (const YAML::Exception& e) {
     // Safety net: the reader checks node kinds, but no yaml-cpp exception may leave the library.
     throw ParseError(path, lineElement(e.mark), "unexpected YAML structure: " + e.msg);
   }
+}
+
+}  // namespace
+
+SmurfFile loadSmurf(const std::string& path) { return readSmurfChecked(loadYamlFile(path), path); }
+
+SmurfFile parseSmurfYaml(const std::string& yaml, const std::string& path) {
+  return readSmurfChecked(parseYamlText(yaml, path), path);
 }
 
 }  // namespace spindle

@@ -16,9 +16,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "spindle/error.hpp"
 
@@ -75,9 +77,10 @@ std::optional<double> parseNumber(const std::string& text) {
   if (l == ".nan") return std::nan("");
   if (l == ".inf" || l == "+.inf") return HUGE_VAL;
   if (l == "-.inf") return -HUGE_VAL;
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
-  if (first != last && *first == '+') ++first;  // from_chars does not accept a leading '+'
+  std::string_view digits = text;
+  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);  // from_chars does not accept a leading '+'
+  const char* first = std::to_address(digits.begin());
+  const char* last = std::to_address(digits.end());
   double value = 0.0;
   const auto [end, ec] = std::from_chars(first, last, value);
   if (ec != std::errc() || end != last || first == last) return std::nullopt;
@@ -140,11 +143,14 @@ std::vector<std::string> stringListOf(const YAML::Node& node, const std::string&
   if (!node.IsSequence()) ctx.fail(withLine(inQuotes(key) + " must be a list of joint names", lineOf(node)));
   std::set<std::string> seen;
   for (const YAML::Node& item : node) {
-    if (!item.IsScalar() || item.Scalar().empty())
-      ctx.fail(withLine(inQuotes(key) + ": entry " + std::to_string(out.size() + 1) + " is not a joint name", lineOf(item)));
+    if (!item.IsScalar() || item.Scalar().empty()) {
+      ctx.fail(
+          withLine(inQuotes(key) + ": entry " + std::to_string(out.size() + 1) + " is not a joint name", lineOf(item)));
+    }
     const std::string& name = item.Scalar();
-    if (!seen.insert(name).second)
+    if (!seen.insert(name).second) {
       ctx.fail(withLine(inQuotes(key) + ": duplicate joint " + inQuotes(name), lineOf(item)));
+    }
     out.push_back(name);
   }
   return out;
@@ -166,8 +172,9 @@ double finiteNumberOf(const YAML::Node& node, const std::string& what, const Con
   if (!node.IsScalar()) ctx.fail(withLine(what + " must be a number", lineOf(node)));
   const std::optional<double> value = parseNumber(node.Scalar());
   if (!value) ctx.fail(withLine(what + ": " + inQuotes(node.Scalar()) + " is not a number", lineOf(node)));
-  if (!std::isfinite(*value))
+  if (!std::isfinite(*value)) {
     ctx.fail(withLine(what + ": " + inQuotes(node.Scalar()) + " is not a finite number", lineOf(node)));
+  }
   return *value;
 }
 
@@ -175,8 +182,9 @@ bool optionalBool(const YAML::Node& map, const std::string& key, const Context& 
   const YAML::Node node = lookup(map, key);
   if (!node.IsDefined() || node.IsNull()) return false;
   bool value = false;
-  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
     ctx.fail(withLine(inQuotes(key) + " must be true or false", lineOf(node)));
+  }
   return value;
 }
 
@@ -197,8 +205,9 @@ ConstraintAxis readConstraintAxis(const YAML::Node& node, std::size_t index, con
     ctx.fail(withLine("'axis' must be a spatial vector of 6 numbers [wx, wy, wz, vx, vy, vz], found " + found,
                       lineOf(values)));
   }
-  for (std::size_t i = 0; i < 6; ++i)
+  for (std::size_t i = 0; i < 6; ++i) {
     axis.axis[static_cast<int>(i)] = finiteNumberOf(values[i], "'axis' entry " + std::to_string(i + 1), ctx);
+  }
   // A zero direction constrains nothing and would make the constraint Jacobian rank deficient.
   if (axis.axis.isZero(0.0)) ctx.fail(withLine("'axis' is zero", lineOf(values)));
 
@@ -218,13 +227,15 @@ LoopConstraintSpec readLoopConstraint(const YAML::Node& node, std::size_t index,
   ctx = parent.nested(withLine("loop constraint " + inQuotes(loop.cut_joint), lineOf(node)));
   loop.predecessor_body = requiredString(node, "predecessor_body", ctx);
   loop.successor_body = requiredString(node, "successor_body", ctx);
-  if (loop.predecessor_body == loop.successor_body)
+  if (loop.predecessor_body == loop.successor_body) {
     ctx.fail("predecessor_body and successor_body are the same body " + inQuotes(loop.successor_body));
+  }
 
   const YAML::Node axes = lookup(node, "constraint_axes");
   if (!axes.IsDefined()) failMissingKey(node, "constraint_axes", ctx);
-  if (!axes.IsSequence() || axes.size() == 0)
+  if (!axes.IsSequence() || axes.size() == 0) {
     ctx.fail(withLine("'constraint_axes' must be a non-empty list", lineOf(axes)));
+  }
   for (std::size_t i = 0; i < axes.size(); ++i) loop.axes.push_back(readConstraintAxis(axes[i], i, ctx));
   return loop;
 }
@@ -255,8 +266,9 @@ std::string resolveRelativeTo(const std::string& yaml_path, const std::string& f
 void requireSubset(const std::vector<std::string>& subset, const std::string& subset_key,
                    const std::vector<std::string>& spanning_tree, const Context& ctx) {
   for (const std::string& joint : subset) {
-    if (std::find(spanning_tree.begin(), spanning_tree.end(), joint) == spanning_tree.end())
+    if (std::find(spanning_tree.begin(), spanning_tree.end(), joint) == spanning_tree.end()) {
       ctx.fail(subset_key + " joint " + inQuotes(joint) + " is not in jointnames_spanningtree");
+    }
   }
 }
 
@@ -273,28 +285,32 @@ void checkActuation(const ModuleSpec& module, const Context& ctx) {
 
 /// The free flyer is six 1-DOF joints X, Y, Z, RX, RY, RZ that are all independent [B l.7073].
 void checkFreeFlyer(const ModuleSpec& module, const Context& ctx) {
-  if (module.spanning_tree.size() != 6 || module.independent.size() != 6)
+  if (module.spanning_tree.size() != 6 || module.independent.size() != 6) {
     ctx.fail("a free-flyer module (type 3T+3R) needs 6 spanning-tree and 6 independent joints, found " +
              std::to_string(module.spanning_tree.size()) + " and " + std::to_string(module.independent.size()));
+  }
   if (!module.active.empty()) ctx.fail("a free-flyer module (type 3T+3R) has no active joints");
 }
 
 void checkModule(const ModuleSpec& module, const Context& ctx) {
   if (module.spanning_tree.empty()) ctx.fail("'jointnames_spanningtree' is empty");
   if (module.independent.empty()) ctx.fail("'jointnames_independent' is empty");
-  if (module.active.empty() && !isFreeFlyerModuleType(module.type))
+  if (module.active.empty() && !isFreeFlyerModuleType(module.type)) {
     ctx.fail("'jointnames_active' is empty (only the free flyer, type 3T+3R, has no active joints)");
+  }
   requireSubset(module.independent, "independent", module.spanning_tree, ctx);
   requireSubset(module.active, "active", module.spanning_tree, ctx);
   if (isFreeFlyerModuleType(module.type)) checkFreeFlyer(module, ctx);
 
   const bool parallel = !isSerialModuleType(module.type) && !isFreeFlyerModuleType(module.type);
   // A NUMERICAL module without a file_path closes its loops on the spanning-tree URDF itself.
-  if (parallel && module.type != "NUMERICAL" && module.file_path.empty())
+  if (parallel && module.type != "NUMERICAL" && module.file_path.empty()) {
     ctx.fail("file_path is required for a parallel module of type " + module.type);
+  }
   // HyRoDyn silently treats a NUMERICAL module without loops as serial; that hides a typo.
-  if (module.type == "NUMERICAL" && module.loop_constraints.empty())
+  if (module.type == "NUMERICAL" && module.loop_constraints.empty()) {
     ctx.fail("NUMERICAL module " + inQuotes(module.label()) + " has no loop_constraints");
+  }
   checkActuation(module, ctx);
 }
 
@@ -333,10 +349,11 @@ void checkDisjointSpanningTrees(const SubmechanismFile& result) {
     const ModuleSpec& module = result.modules[i];
     for (const std::string& joint : module.spanning_tree) {
       const auto [it, inserted] = owner.emplace(joint, i);
-      if (!inserted)
+      if (!inserted) {
         throw ParseError(result.path, moduleElement(module, i),
                          "joint " + inQuotes(joint) + " is also in the spanning tree of " +
                              moduleElement(result.modules[it->second], it->second));
+      }
     }
   }
 }
@@ -344,9 +361,10 @@ void checkDisjointSpanningTrees(const SubmechanismFile& result) {
 /// The free flyer connects the robot to the world, so it must be the root module [B l.7073].
 void checkFreeFlyerIsFirst(const SubmechanismFile& result) {
   for (std::size_t i = 1; i < result.modules.size(); ++i) {
-    if (isFreeFlyerModuleType(result.modules[i].type))
+    if (isFreeFlyerModuleType(result.modules[i].type)) {
       throw ParseError(result.path, moduleElement(result.modules[i], i),
                        "the free-flyer module (type 3T+3R) must be the first module");
+    }
   }
 }
 
@@ -354,21 +372,25 @@ YAML::Node loadYaml(const std::string& yaml, const std::string& path) {
   try {
     return YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
-    const std::string where = e.mark.is_null() ? std::string()
-                                               : "line " + std::to_string(e.mark.line + 1) + ", column " +
-                                                     std::to_string(e.mark.column + 1);
+    const std::string where =
+        e.mark.is_null() ? std::string()
+                         : "line " + std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1);
     throw ParseError(path, where, "malformed YAML: " + e.msg);
   }
 }
 
 SubmechanismFile readDocument(const YAML::Node& root, const std::string& path) {
   if (root.IsNull()) throw ParseError(path, "", "the file is empty: no top-level 'submechanisms' key");
-  if (!root.IsMap()) throw ParseError(path, withLine("top level", lineOf(root)), "no top-level 'submechanisms' key (the document is not a map)");
+  if (!root.IsMap())
+    throw ParseError(path, withLine("top level", lineOf(root)),
+                     "no top-level 'submechanisms' key (the document is not a map)");
   const YAML::Node list = root["submechanisms"];
   if (!list.IsDefined()) failMissingKey(root, "submechanisms", Context{path, "top level"});
-  if (list.IsNull() || (list.IsSequence() && list.size() == 0))
+  if (list.IsNull() || (list.IsSequence() && list.size() == 0)) {
     throw ParseError(path, withLine("'submechanisms'", lineOf(list)), "the list of modules is empty");
-  if (!list.IsSequence()) throw ParseError(path, withLine("'submechanisms'", lineOf(list)), "must be a list of modules");
+  }
+  if (!list.IsSequence())
+    throw ParseError(path, withLine("'submechanisms'", lineOf(list)), "must be a list of modules");
 
   SubmechanismFile result;
   result.path = path;
@@ -387,9 +409,10 @@ bool isSerialModuleType(const std::string& type) {
   if (type == "RRPR") return false;  // the book's lambda mechanism (1-RRPR), although it spells like a chain
   // ^[0-9]*[RP]+$
   std::size_t i = 0;
-  while (i < type.size() && std::isdigit(static_cast<unsigned char>(type[i]))) ++i;
+  while (i < type.size() && std::isdigit(static_cast<unsigned char>(type[i])) != 0) ++i;
   if (i == type.size()) return false;
-  return std::all_of(type.begin() + static_cast<std::ptrdiff_t>(i), type.end(), [](char c) { return c == 'R' || c == 'P'; });
+  return std::all_of(type.begin() + static_cast<std::ptrdiff_t>(i), type.end(),
+                     [](char c) { return c == 'R' || c == 'P'; });
 }
 
 // ModuleSpec::label() is defined in src/io/module_spec.cpp.

@@ -6,32 +6,31 @@ namespace spindle {
 
 const char* jointTypeName(JointType t) {
   switch (t) {
-    case JointType::Revolute:
-      return "revolute";
-    case JointType::Prismatic:
-      return "prismatic";
-    case JointType::Floating:
-      return "floating";
+    case JointType::Revolute: return "revolute";
+    case JointType::Prismatic: return "prismatic";
+    case JointType::Floating: return "floating";
   }
   return "?";
 }
 
 int Model::bodyIndex(const std::string& link) const {
-  for (int i = 0; i < nbodies; ++i)
+  for (int i = 0; i < nbodies; ++i) {
     if (body_name[i] == link) return i;
+  }
   throw ModelError(source_file, "link '" + link + "'", "is not a body of model '" + name + "'");
 }
 
 int Model::jointIndex(const std::string& joint) const {
-  for (int i = 1; i < nbodies; ++i)
+  for (int i = 1; i < nbodies; ++i) {
     if (joint_name[i] == joint) return i;
-  throw ModelError(source_file, "joint '" + joint + "'",
-                   "is not a movable joint of model '" + name + "'");
+  }
+  throw ModelError(source_file, "joint '" + joint + "'", "is not a movable joint of model '" + name + "'");
 }
 
 std::optional<int> Model::findFrame(const std::string& frame) const {
-  for (std::size_t i = 0; i < frames.size(); ++i)
+  for (std::size_t i = 0; i < frames.size(); ++i) {
     if (frames[i].name == frame) return static_cast<int>(i);
+  }
   return std::nullopt;
 }
 
@@ -48,8 +47,9 @@ double Model::mass() const {
 
 VectorX Model::neutral() const {
   VectorX q = VectorX::Zero(nq);
-  for (int i = 1; i < nbodies; ++i)
+  for (int i = 1; i < nbodies; ++i) {
     if (joint_type[i] == JointType::Floating) q[idx_q[i] + 6] = 1.0;
+  }
   return q;
 }
 
@@ -70,8 +70,9 @@ std::vector<std::string> Model::velocityNames() const {
 void Model::finalize() {
   nbodies = static_cast<int>(parent.size());
   auto check_size = [&](std::size_t n, const char* what) {
-    if (n != static_cast<std::size_t>(nbodies))
+    if (n != static_cast<std::size_t>(nbodies)) {
       throw ModelError(source_file, what, "per-body array has the wrong size");
+    }
   };
   check_size(joint_type.size(), "joint_type");
   check_size(axis.size(), "axis");
@@ -89,9 +90,10 @@ void Model::finalize() {
   idx_v.assign(nbodies, 0);
   nq = nv = 0;
   for (int i = 1; i < nbodies; ++i) {
-    if (parent[i] < 0 || parent[i] >= i)
+    if (parent[i] < 0 || parent[i] >= i) {
       throw ModelError(source_file, "body '" + body_name[i] + "'",
                        "parent index violates the regular numbering (λ(i) < i)");
+    }
     children[parent[i]].push_back(i);
     support[i] = support[parent[i]];
     support[i].push_back(i);
@@ -103,9 +105,11 @@ void Model::finalize() {
     nv += joint_nv[i];
   }
   if (armature.size() != nv) armature = VectorX::Zero(nv);
-  for (const Frame& f : frames)
-    if (f.body < 0 || f.body >= nbodies)
+  for (const Frame& f : frames) {
+    if (f.body < 0 || f.body >= nbodies) {
       throw ModelError(source_file, "frame '" + f.name + "'", "attached to a body that does not exist");
+    }
+  }
 }
 
 }  // namespace spindle

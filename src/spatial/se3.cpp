@@ -8,14 +8,9 @@ Matrix3 expSO3(const Vector3& w) {
   const double t2 = w.squaredNorm();
   const double t = std::sqrt(t2);
   // Series below the threshold where 1 - cos(t) loses precision.
-  double a, b;
-  if (t < 1e-4) {
-    a = 1.0 - t2 / 6.0;
-    b = 0.5 - t2 / 24.0;
-  } else {
-    a = std::sin(t) / t;
-    b = (1.0 - std::cos(t)) / t2;
-  }
+  const bool series = t < 1e-4;
+  const double a = series ? 1.0 - t2 / 6.0 : std::sin(t) / t;
+  const double b = series ? 0.5 - t2 / 24.0 : (1.0 - std::cos(t)) / t2;
   const Matrix3 W = skew(w);
   return Matrix3::Identity() + a * W + b * W * W;
 }
@@ -30,7 +25,7 @@ Vector3 logSO3(const Matrix3& R) {
   // Near π the antisymmetric part vanishes; read the axis from the symmetric part
   // R + Rᵀ = 2 cos t 1 + 2 (1 - cos t) a aᵀ, and fix its sign with s.
   const Matrix3 B = 0.5 * (R + R.transpose()) - c * Matrix3::Identity();
-  int k;
+  int k = 0;
   B.diagonal().maxCoeff(&k);
   Vector3 a = B.col(k) / std::sqrt(std::max(B(k, k), 1e-300));
   a.normalize();
@@ -44,14 +39,9 @@ SE3 expSE3(const Motion& V) {
   const Matrix3 W = skew(V.w);
   const Matrix3 R = expSO3(V.w);
   // Left Jacobian of SO(3): Jl = 1 + (1-cos t)/t² W + (t - sin t)/t³ W².
-  double b, c;
-  if (t < 1e-4) {
-    b = 0.5 - t2 / 24.0;
-    c = 1.0 / 6.0 - t2 / 120.0;
-  } else {
-    b = (1.0 - std::cos(t)) / t2;
-    c = (t - std::sin(t)) / (t2 * t);
-  }
+  const bool series = t < 1e-4;
+  const double b = series ? 0.5 - t2 / 24.0 : (1.0 - std::cos(t)) / t2;
+  const double c = series ? 1.0 / 6.0 - t2 / 120.0 : (t - std::sin(t)) / (t2 * t);
   const Matrix3 Jl = Matrix3::Identity() + b * W + c * W * W;
   return {R, Jl * V.v};
 }
@@ -63,12 +53,7 @@ Motion logSE3(const SE3& T) {
   const Matrix3 W = skew(w);
   // Inverse of the left Jacobian: 1 - W/2 + (1/t² - cot(t/2)/(2t)) W². The cotangent form stays
   // accurate up to t = π, where (1 + cos t)/sin t is 0/0.
-  double d;
-  if (t < 1e-4) {
-    d = 1.0 / 12.0 + t2 / 720.0;
-  } else {
-    d = 1.0 / t2 - 1.0 / (2.0 * t * std::tan(0.5 * t));
-  }
+  const double d = t < 1e-4 ? 1.0 / 12.0 + t2 / 720.0 : 1.0 / t2 - 1.0 / (2.0 * t * std::tan(0.5 * t));
   const Matrix3 Jinv = Matrix3::Identity() - 0.5 * W + d * W * W;
   return {w, Jinv * T.p};
 }

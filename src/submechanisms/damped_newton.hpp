@@ -14,7 +14,8 @@ namespace spindle::detail {
 template <typename Evaluate>
 const char* dampedNewton2(Evaluate&& evaluate, const Eigen::Vector2d& u, Eigen::Vector2d& y, int max_iterations,
                           double tolerance, double singular_tolerance) {
-  Eigen::Vector2d uy, u_try;
+  Eigen::Vector2d uy;
+  Eigen::Vector2d u_try;
   Eigen::Matrix2d A;
   // A warm start outside the workspace (a state never closed) falls back to the reference pose.
   if (evaluate(y, uy, &A)) {
@@ -24,8 +25,9 @@ const char* dampedNewton2(Evaluate&& evaluate, const Eigen::Vector2d& u, Eigen::
   double res = (u - uy).cwiseAbs().maxCoeff();
   for (int it = 0; it < max_iterations && res > tolerance; ++it) {
     const Eigen::PartialPivLU<Eigen::Matrix2d> lu(A);
-    if (!(std::abs(lu.determinant()) > singular_tolerance * A.squaredNorm()))
+    if (!(std::abs(lu.determinant()) > singular_tolerance * A.squaredNorm())) {
       return "the actuator Jacobian is singular (actuation singularity)";
+    }
     const Eigen::Vector2d step = lu.solve(u - uy);
     bool accepted = false;
     for (double lambda = 1.0; lambda > 1e-3 && !accepted; lambda *= 0.5) {

@@ -51,14 +51,16 @@ inline Vector3 pointAcceleration(const Motion& A, const Motion& V, const Vector3
 /// Paden–Kahan's reach test: below this fraction of ‖l‖² the solution is degenerate.
 inline constexpr double kPointAlongTolerance = 1e-9;
 
-inline bool pointAlong(const Vector3& a1, const Vector3& a2, const Vector3& l, const Vector3& v, double branch, double& b1,
-                double& b2) {
+inline bool pointAlong(const Vector3& a1, const Vector3& a2, const Vector3& l, const Vector3& v, double branch,
+                       double& b1, double& b2) {
   const double c12 = a1.dot(a2);
   const Vector3 w = a1.cross(a2);
   const double ww = w.squaredNorm();  // = 1 − c12²
   // z = Rot(a2, b2) l = Rot(a1, −b1) v keeps l's component along a2 and v's along a1.
-  const double u1 = a1.dot(v), u2 = a2.dot(l);
-  const double alpha = (u1 - c12 * u2) / ww, beta = (u2 - c12 * u1) / ww;
+  const double u1 = a1.dot(v);
+  const double u2 = a2.dot(l);
+  const double alpha = (u1 - c12 * u2) / ww;
+  const double beta = (u2 - c12 * u1) / ww;
   double gamma2 = (l.squaredNorm() - alpha * alpha - beta * beta - 2.0 * alpha * beta * c12) / ww;
   const double tiny = kPointAlongTolerance * l.squaredNorm();
   if (gamma2 < -tiny || !std::isfinite(gamma2)) return false;

@@ -18,7 +18,6 @@ namespace {
 
 using detail::indexOf;
 
-
 std::vector<int> activeOf(const ModuleSpec& spec) {
   std::vector<int> idx;
   for (const std::string& a : spec.active) idx.push_back(indexOf(spec.spanning_tree, a));
@@ -64,9 +63,12 @@ namespace {
 void buildRows(const LoopConstraintSpec& lc, NumericalModule::Cut& c, const std::string& where) {
   std::vector<Vector3> rot;
   for (const ConstraintAxis& ax : lc.axes) {
-    const Vector3 w = ax.axis.head<3>(), v = ax.axis.tail<3>();
-    if (w.norm() > 1e-12 && v.norm() > 1e-12)
-      throw ModelError("", where, "constraint axis '" + ax.name + "' mixes rotation and translation; give them separately");
+    const Vector3 w = ax.axis.head<3>();
+    const Vector3 v = ax.axis.tail<3>();
+    if (w.norm() > 1e-12 && v.norm() > 1e-12) {
+      throw ModelError("", where,
+                       "constraint axis '" + ax.name + "' mixes rotation and translation; give them separately");
+    }
     if (w.norm() > 1e-12) rot.push_back(w.normalized());
   }
   auto orthogonalTo = [](const Vector3& c, const Vector3& e) { return Vector3((e - e.dot(c) * c).normalized()); };
@@ -79,7 +81,8 @@ void buildRows(const LoopConstraintSpec& lc, NumericalModule::Cut& c, const std:
     const Vector3 f = rot[0].cross(rot[1]);
     if (f.norm() < 1e-9) throw ModelError("", where, "two rotational constraint axes are parallel");
     b_of[0] = b_of[1] = f.normalized();
-    if (std::abs(rot[0].dot(rot[1])) > 1e-9) throw ModelError("", where, "rotational constraint axes must be orthogonal");
+    if (std::abs(rot[0].dot(rot[1])) > 1e-9)
+      throw ModelError("", where, "rotational constraint axes must be orthogonal");
   } else {
     for (std::size_t j = 0; j < rot.size(); ++j) {
       const Vector3& cx = rot[j];
@@ -88,7 +91,8 @@ void buildRows(const LoopConstraintSpec& lc, NumericalModule::Cut& c, const std:
   }
   std::size_t r = 0;
   for (const ConstraintAxis& ax : lc.axes) {
-    const Vector3 w = ax.axis.head<3>(), v = ax.axis.tail<3>();
+    const Vector3 w = ax.axis.head<3>();
+    const Vector3 v = ax.axis.tail<3>();
     if (w.norm() > 1e-12) {
       c.rotational.push_back(true);
       c.b.push_back(b_of[r]);
@@ -107,10 +111,22 @@ void buildRows(const LoopConstraintSpec& lc, NumericalModule::Cut& c, const std:
 
 struct NumericalModule::Work final : ModuleWorkspace {
   explicit Work(const Model& m, int n, int rows, int n_dep, int n_nonactive)
-      : data(m), q(VectorX::Zero(n)), qd(VectorX::Zero(n)), phi(VectorX::Zero(rows)), k(VectorX::Zero(rows)),
-        qm(m.neutral()), vm(VectorX::Zero(m.nv)), Km(MatrixX::Zero(rows, m.nv)), K(MatrixX::Zero(rows, n)),
-        Jp(6, m.nv), Js(6, m.nv), step(VectorX::Zero(std::max(n_dep, n_nonactive))),
-        Ki(MatrixX::Zero(rows, 0)), Gd(MatrixX::Zero(n_dep, 0)), gd(VectorX::Zero(n_dep)), u_prev(VectorX::Zero(n)) {
+      : data(m),
+        q(VectorX::Zero(n)),
+        qd(VectorX::Zero(n)),
+        phi(VectorX::Zero(rows)),
+        k(VectorX::Zero(rows)),
+        qm(m.neutral()),
+        vm(VectorX::Zero(m.nv)),
+        Km(MatrixX::Zero(rows, m.nv)),
+        K(MatrixX::Zero(rows, n)),
+        Jp(6, m.nv),
+        Js(6, m.nv),
+        step(VectorX::Zero(std::max(n_dep, n_nonactive))),
+        Ki(MatrixX::Zero(rows, 0)),
+        Gd(MatrixX::Zero(n_dep, 0)),
+        gd(VectorX::Zero(n_dep)),
+        u_prev(VectorX::Zero(n)) {
     dep.resize(rows, n_dep);
     nonactive.resize(rows, n_nonactive);
   }
@@ -150,13 +166,15 @@ NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& sour
   }
   for (const std::string& j : spec.spanning_tree) {
     const int b = model_.jointIndex(j);
-    if (model_.joint_type[b] == JointType::Floating)
+    if (model_.joint_type[b] == JointType::Floating) {
       throw ModelError(urdf_, who, "free-flyer joints cannot be part of a NUMERICAL module");
+    }
     model_q_.push_back(model_.idx_q[b]);
     model_v_.push_back(model_.idx_v[b]);
   }
-  for (int a : activeIndex())
+  for (int a : activeIndex()) {
     if (a < 0) throw ModelError(source, who, "an active joint is not in its spanning tree");
+  }
 
   for (int k = 0; k < n(); ++k) {
     if (indexOf(spec.independent, spec.spanning_tree[k]) < 0) dep_idx_.push_back(k);
@@ -173,7 +191,8 @@ NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& sour
   forwardKinematics(model_, d, model_.neutral());
   for (const LoopConstraintSpec& lc : spec.loop_constraints) {
     const std::string where = who + ": cut joint '" + lc.cut_joint + "'";
-    const auto pf = model_.findFrame(lc.predecessor_body), sf = model_.findFrame(lc.successor_body);
+    const auto pf = model_.findFrame(lc.predecessor_body);
+    const auto sf = model_.findFrame(lc.successor_body);
     if (!pf) throw ModelError(urdf_, where, "predecessor body '" + lc.predecessor_body + "' is not a link");
     if (!sf) throw ModelError(urdf_, where, "successor body '" + lc.successor_body + "' is not a link");
     if (lc.axes.empty()) throw ModelError(source, where, "has no constraint axes");
@@ -206,12 +225,14 @@ NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& sour
     for (std::size_t j = 0; j < dep_idx_.size(); ++j) Kd.col(j) = w.K.col(dep_idx_[j]);
     // An independent joint that no loop constrains cannot drive the actuators (K_i column zero):
     // the cut joints are on the wrong bodies.
-    for (int j = 0; j < m(); ++j)
-      if (w.K.col(indep_idx_[j]).cwiseAbs().maxCoeff() < 1e-12)
+    for (int j = 0; j < m(); ++j) {
+      if (w.K.col(indep_idx_[j]).cwiseAbs().maxCoeff() < 1e-12) {
         throw ModelError(source, who,
                          "independent joint '" + spec.independent[j] +
                              "' is in none of the module's loops (its column of the constraint Jacobian is zero); "
                              "check the cut joints' predecessor and successor bodies");
+      }
+    }
     Eigen::ColPivHouseholderQR<MatrixX> qr(Kd);
     qr.setThreshold(1e-9);
     const int rank = static_cast<int>(qr.rank());
@@ -229,8 +250,9 @@ NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& sour
       std::sort(keep.begin(), keep.end());
       dep_idx_ = keep;
       std::vector<int> nonactive;
-      for (int k : nonactive_idx_)
+      for (int k : nonactive_idx_) {
         if (std::find(locked_idx_.begin(), locked_idx_.end(), k) == locked_idx_.end()) nonactive.push_back(k);
+      }
       nonactive_idx_ = nonactive;
     }
   }
@@ -238,8 +260,9 @@ NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& sour
 
 ModuleState NumericalModule::createState() const {
   ModuleState s = Submechanism::createState();
-  s.work = std::make_unique<Work>(model_, n(), rows_, static_cast<int>(dep_idx_.size()), static_cast<int>(nonactive_idx_.size()));
-  auto& w = static_cast<Work&>(*s.work);
+  s.work = std::make_unique<Work>(model_, n(), rows_, static_cast<int>(dep_idx_.size()),
+                                  static_cast<int>(nonactive_idx_.size()));
+  auto& w = dynamic_cast<Work&>(*s.work);
   w.Ki.resize(rows_, m());
   w.Gd.resize(static_cast<int>(dep_idx_.size()), m());
   return s;
@@ -261,20 +284,25 @@ void NumericalModule::evaluate(Work& w, const VectorX& q, bool with_jacobian) co
     if (with_jacobian) {
       frameJacobian(model_, w.data, c.pred_frame, ReferenceFrame::WorldAligned, w.Jp);
       frameJacobian(model_, w.data, c.succ_frame, ReferenceFrame::WorldAligned, w.Js);
-      const Matrix3 rho = skew(Tc.p - Ts.p), rx = skew(r);
+      const Matrix3 rho = skew(Tc.p - Ts.p);
+      const Matrix3 rx = skew(r);
       for (int col = 0; col < model_.nv; ++col) {
-        const Vector3 wp = w.Jp.col(col).head<3>(), vp = w.Jp.col(col).tail<3>();
-        const Vector3 ws = w.Js.col(col).head<3>(), vc = w.Js.col(col).tail<3>() - rho * ws;
-        const Vector3 jw = Tp.R.transpose() * (ws - wp);              // ω_rel in the cut frame
-        const Vector3 jv = Tp.R.transpose() * (vc - vp + rx * wp);    // d/dt p_rel
-        for (int j = 0; j < na; ++j)
+        const Vector3 wp = w.Jp.col(col).head<3>();
+        const Vector3 vp = w.Jp.col(col).tail<3>();
+        const Vector3 ws = w.Js.col(col).head<3>();
+        const Vector3 vc = w.Js.col(col).tail<3>() - rho * ws;
+        const Vector3 jw = Tp.R.transpose() * (ws - wp);            // ω_rel in the cut frame
+        const Vector3 jv = Tp.R.transpose() * (vc - vp + rx * wp);  // d/dt p_rel
+        for (int j = 0; j < na; ++j) {
           w.Km(row + j, col) = c.rotational[j] ? jw.dot((R_rel * c.b[j]).cross(c.a[j])) : c.a[j].dot(jv);
+        }
       }
     }
     row += na;
   }
-  if (with_jacobian)
+  if (with_jacobian) {
     for (int k = 0; k < n(); ++k) w.K.col(k) = w.Km.col(model_v_[k]);
+  }
 }
 
 VectorX NumericalModule::residual(ConstVectorRef q) const {
@@ -312,15 +340,17 @@ void NumericalModule::solveAlongPath(Work& w, const VectorX& q_start, const std:
   // 0.1 (rad or m) in the fixed coordinates from the start, and halve them while a piece fails.
   double span = 0.0;
   for (std::size_t j = 0; j < fixed_idx.size(); ++j) {
-    if (!std::isfinite(to[j]))
+    if (!std::isfinite(to[j])) {
       throw NumericalError(source_, "module '" + spec().label() + "'", std::string(what) + ": input is not finite");
+    }
     span = std::max(span, std::abs(to[j] - from[j]));
   }
   // No mechanism moves 100 rad (or m) in its independent or actuated joints: refuse rather than walk.
-  if (span > 100.0)
+  if (span > 100.0) {
     throw NumericalError(source_, "module '" + spec().label() + "'",
                          std::string(what) + ": target is " + std::to_string(span) +
                              " away from the previous solution, outside any workspace");
+  }
   const int first = std::max(1, static_cast<int>(std::ceil(span / 0.1)));
   Solve result = Solve::Diverged;
   for (int pieces = first; pieces <= 64 * first; pieces *= 2) {
@@ -343,24 +373,7 @@ void NumericalModule::solveAlongPath(Work& w, const VectorX& q_start, const std:
   throw NumericalError(source_, "module '" + spec().label() + "'", msg.str());
 }
 
-void NumericalModule::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const {
-  auto& w = static_cast<Work&>(*s.work);
-  // Works on w.q only, so s stays untouched if the solve fails.
-  solveAlongPath(w, s.q, indep_idx_, s.y, y, dep_idx_, "positions from independent joints");
-  // The last Newton evaluation holds K at the solution; its dependent columns are in w.dep.A.
-  LeastSquares& ls = w.dep;
-  const int nd = static_cast<int>(dep_idx_.size());
-  for (int j = 0; j < nd; ++j) ls.A.col(j) = w.K.col(dep_idx_[j]);
-  if (!ls.factor())
-    throw NumericalError(source_, "module '" + spec().label() + "'", "singular constraint Jacobian K_d at the solution");
-  for (int j = 0; j < m(); ++j) w.Ki.col(j) = w.K.col(indep_idx_[j]);
-  ls.solve(w.Ki, w.Gd);
-  s.G.setZero();
-  for (int j = 0; j < m(); ++j) s.G(indep_idx_[j], j) = 1.0;
-  for (int i = 0; i < nd; ++i) s.G.row(dep_idx_[i]) = -w.Gd.row(i);
-
-  // Bias: K q̈ = k with k = −K̇ q̇, from the constraint accelerations at q̈ = 0.
-  w.qd.noalias() = s.G * yd;
+void NumericalModule::constraintBias(Work& w) const {
   for (int k = 0; k < n(); ++k) w.vm[model_v_[k]] = w.qd[k];
   // One kinematics pass at q̈ = 0 gives every frame's velocity and bias acceleration.
   forwardKinematicsBias(model_, w.data, w.qm, w.vm);
@@ -373,7 +386,8 @@ void NumericalModule::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& 
     const SE3 Tp = framePlacement(model_, w.data, c.pred_frame);
     const SE3 Ts = framePlacement(model_, w.data, c.succ_frame);
     const SE3 Tc = Ts * c.succ_T_cut;
-    const Vector3 rho = Tc.p - Ts.p, r = Tc.p - Tp.p;
+    const Vector3 rho = Tc.p - Ts.p;
+    const Vector3 r = Tc.p - Tp.p;
     const Vector3 vc = vs.v + vs.w.cross(rho);
     const Vector3 acc_c = as.v + as.w.cross(rho) + vs.w.cross(vs.w.cross(rho));
     const Vector3 rd = vc - vp.v;
@@ -394,6 +408,41 @@ void NumericalModule::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& 
     }
     row += na;
   }
+}
+
+void NumericalModule::constraints(ConstVectorRef q, ConstVectorRef qd, ModuleState& s, Eigen::Ref<VectorX> phi,
+                                  Eigen::Ref<MatrixX> K, Eigen::Ref<VectorX> k) const {
+  auto& w = dynamic_cast<Work&>(*s.work);  // throws std::bad_cast for another module's state
+  w.q = q;
+  evaluate(w, w.q, true);
+  w.qd = qd;
+  constraintBias(w);
+  phi = w.phi;
+  K = w.K;
+  k = w.k;
+}
+
+void NumericalModule::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const {
+  auto& w = dynamic_cast<Work&>(*s.work);  // throws std::bad_cast for another module's state
+  // Works on w.q only, so s stays untouched if the solve fails.
+  solveAlongPath(w, s.q, indep_idx_, s.y, y, dep_idx_, "positions from independent joints");
+  // The last Newton evaluation holds K at the solution; its dependent columns are in w.dep.A.
+  LeastSquares& ls = w.dep;
+  const int nd = static_cast<int>(dep_idx_.size());
+  for (int j = 0; j < nd; ++j) ls.A.col(j) = w.K.col(dep_idx_[j]);
+  if (!ls.factor()) {
+    throw NumericalError(source_, "module '" + spec().label() + "'",
+                         "singular constraint Jacobian K_d at the solution");
+  }
+  for (int j = 0; j < m(); ++j) w.Ki.col(j) = w.K.col(indep_idx_[j]);
+  ls.solve(w.Ki, w.Gd);
+  s.G.setZero();
+  for (int j = 0; j < m(); ++j) s.G(indep_idx_[j], j) = 1.0;
+  for (int i = 0; i < nd; ++i) s.G.row(dep_idx_[i]) = -w.Gd.row(i);
+
+  // Bias: K q̈ = k with k = −K̇ q̇, from the constraint accelerations at q̈ = 0.
+  w.qd.noalias() = s.G * yd;
+  constraintBias(w);
   ls.solve(w.k, w.gd);
   s.g.setZero();
   for (int i = 0; i < nd; ++i) s.g[dep_idx_[i]] = w.gd[i];
@@ -403,7 +452,7 @@ void NumericalModule::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& 
 }
 
 void NumericalModule::independentFromActuated(ConstVectorRef u, ModuleState& s) const {
-  auto& w = static_cast<Work&>(*s.work);
+  auto& w = dynamic_cast<Work&>(*s.work);  // throws std::bad_cast for another module's state
   for (int r = 0; r < p(); ++r) w.u_prev[r] = s.q[activeIndex()[r]];
   solveAlongPath(w, s.q, activeIndex(), w.u_prev, u, nonactive_idx_, "positions from actuated joints");
   for (int j = 0; j < m(); ++j) s.y[j] = w.q[indep_idx_[j]];

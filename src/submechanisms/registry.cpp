@@ -40,9 +40,11 @@ const std::vector<AnalyticalType>& analyticalTypes() {
 }
 
 const AnalyticalType* findAnalytical(const std::string& type) {
-  for (const AnalyticalType& t : analyticalTypes())
-    for (const char* a : t.aliases)
+  for (const AnalyticalType& t : analyticalTypes()) {
+    for (const char* a : t.aliases) {
       if (type == a) return &t;
+    }
+  }
   return nullptr;
 }
 
@@ -72,26 +74,25 @@ std::string canonicalModuleType(const std::string& type) {
 
 std::vector<std::string> implementedAnalyticalTypes() {
   std::vector<std::string> out;
-  for (const AnalyticalType& t : analyticalTypes())
+  for (const AnalyticalType& t : analyticalTypes()) {
     if (t.factory) out.push_back(t.canonical);
+  }
   return out;
 }
 
 SubmechanismPtr createSubmechanism(const ModuleSpec& spec, const std::string& source, const std::string& tree_urdf) {
   const std::string who = "module '" + spec.label() + "'";
   switch (classifyModuleType(spec.type)) {
-    case ModuleKind::Serial:
-      return std::make_shared<SerialModule>(spec, source);
-    case ModuleKind::FreeFlyer:
-      return std::make_shared<FreeFlyerModule>(spec);
-    case ModuleKind::Numerical:
-      return std::make_shared<NumericalModule>(spec, source, tree_urdf);
+    case ModuleKind::Serial: return std::make_shared<SerialModule>(spec, source);
+    case ModuleKind::FreeFlyer: return std::make_shared<FreeFlyerModule>(spec);
+    case ModuleKind::Numerical: return std::make_shared<NumericalModule>(spec, source, tree_urdf);
     case ModuleKind::Analytical: {
       const AnalyticalType* t = findAnalytical(spec.type);
-      if (!t->factory)
+      if (!t->factory) {
         throw ModelError(source, who,
                          "type '" + spec.type + "' (" + t->canonical +
                              ") is not implemented yet; use type: NUMERICAL with loop_constraints for this module");
+      }
       if (spec.file_path.empty() && !tree_urdf.empty()) {
         // No module URDF: read the mechanism's parameters from the spanning tree itself.
         ModuleSpec on_tree = spec;
@@ -100,8 +101,7 @@ SubmechanismPtr createSubmechanism(const ModuleSpec& spec, const std::string& so
       }
       return t->factory(spec, source);
     }
-    case ModuleKind::Unknown:
-      break;
+    case ModuleKind::Unknown: break;
   }
   std::string known = "serial labels (R, RR, 3R, ...), 3T+3R, NUMERICAL";
   for (const AnalyticalType& t : analyticalTypes()) known += std::string(", ") + t.aliases.front();

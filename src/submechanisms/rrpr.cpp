@@ -17,8 +17,8 @@ namespace spindle {
 namespace {
 
 using detail::indexOf;
-using detail::str;
 using detail::moduleLabel;
+using detail::str;
 
 using Vector2 = Eigen::Vector2d;
 
@@ -31,13 +31,10 @@ constexpr double kCollapseTolerance = 1e-9;
 // crank and the actuator are collinear) and u no longer determines ẏ.
 constexpr double kFoldTolerance = 1e-9;
 
-
 double cross2(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Into [−π, π].
 double wrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
-
-
 
 struct Roles {
   int crank, passive, actuator;
@@ -47,20 +44,28 @@ struct Roles {
 Roles rolesOf(const ModuleSpec& spec, const std::string& source) {
   const std::string who = moduleLabel(spec);
   const auto count = [](const std::vector<std::string>& v) { return std::to_string(v.size()); };
-  if (spec.spanning_tree.size() != 3)
+  if (spec.spanning_tree.size() != 3) {
     throw ModelError(source, who,
                      "a 1-RRPR module has 3 spanning-tree joints (crank, passive revolute, actuator), not " +
                          count(spec.spanning_tree));
-  if (spec.independent.size() != 1)
-    throw ModelError(source, who, "a 1-RRPR module has one independent joint (the crank), not " + count(spec.independent));
-  if (spec.active.size() != 1)
+  }
+  if (spec.independent.size() != 1) {
+    throw ModelError(source, who,
+                     "a 1-RRPR module has one independent joint (the crank), not " + count(spec.independent));
+  }
+  if (spec.active.size() != 1) {
     throw ModelError(source, who, "a 1-RRPR module has one active joint (the actuator), not " + count(spec.active));
+  }
   Roles r{indexOf(spec.spanning_tree, spec.independent[0]), -1, indexOf(spec.spanning_tree, spec.active[0])};
-  if (r.crank < 0)
+  if (r.crank < 0) {
     throw ModelError(source, who, "independent joint '" + spec.independent[0] + "' is not in its spanning tree");
-  if (r.actuator < 0) throw ModelError(source, who, "active joint '" + spec.active[0] + "' is not in its spanning tree");
-  if (r.crank == r.actuator)
-    throw ModelError(source, who, "joint '" + spec.active[0] + "' cannot be both the independent crank and the actuator");
+  }
+  if (r.actuator < 0)
+    throw ModelError(source, who, "active joint '" + spec.active[0] + "' is not in its spanning tree");
+  if (r.crank == r.actuator) {
+    throw ModelError(source, who,
+                     "joint '" + spec.active[0] + "' cannot be both the independent crank and the actuator");
+  }
   r.passive = 3 - r.crank - r.actuator;
   return r;
 }
@@ -91,35 +96,45 @@ RrprModule::RrprModule(const ModuleSpec& spec, const std::string& source_file)
   // The file is the module URDF or a spanning tree containing the module: joints are found by
   // name and placed relative to their common parent, so either works.
   const Model model = loadUrdf(file);
-  const int bc = model.jointIndex(crank_name), bp = model.jointIndex(passive_name), ba = model.jointIndex(act_name);
+  const int bc = model.jointIndex(crank_name);
+  const int bp = model.jointIndex(passive_name);
+  const int ba = model.jointIndex(act_name);
   const auto fail = [&](const std::string& reason) { throw ModelError(file, who, reason); };
   if (model.joint_type[bc] != JointType::Revolute) fail("the independent joint '" + crank_name + "' must be revolute");
   if (model.joint_type[bp] != JointType::Revolute) fail("the passive joint '" + passive_name + "' must be revolute");
   if (model.joint_type[ba] != JointType::Prismatic) fail("the active joint '" + act_name + "' must be prismatic");
-  if (model.parent[bc] != model.parent[bp])
+  if (model.parent[bc] != model.parent[bp]) {
     fail("the crank '" + crank_name + "' and the passive joint '" + passive_name + "' must hang from the same link");
-  if (model.parent[ba] != bp)
+  }
+  if (model.parent[ba] != bp) {
     fail("the actuator '" + act_name + "' must hang from the child link of the passive joint '" + passive_name + "'");
+  }
 
   // The loop at q = 0, in the frame of the common parent link.
   const SE3& Xc = model.joint_placement[bc];
   const SE3& Xp = model.joint_placement[bp];
   const SE3& Xa = model.joint_placement[ba];
-  const Vector3 O = Xc.p, B = Xp.p, P0 = Xp.act(Xa.p);
-  const Vector3 a_c = Xc.R * model.axis[bc], a_B = Xp.R * model.axis[bp];
+  const Vector3 O = Xc.p;
+  const Vector3 B = Xp.p;
+  const Vector3 P0 = Xp.act(Xa.p);
+  const Vector3 a_c = Xc.R * model.axis[bc];
+  const Vector3 a_B = Xp.R * model.axis[bp];
   const Vector3 e3 = Xp.R * (Xa.R * model.axis[ba]);
   const double tilt = std::asin(std::min(1.0, a_c.cross(a_B).norm()));
-  if (tilt > kAxisTolerance)
+  if (tilt > kAxisTolerance) {
     throw NonPlanarLambdaError(file, who,
                                "the axes of '" + crank_name + "' and '" + passive_name + "' are not parallel (" +
                                    str(tilt) + " rad apart); a 1-RRPR module is planar");
+  }
   const double skew_angle = std::asin(std::min(1.0, std::abs(e3.dot(a_B))));
-  if (skew_angle > kAxisTolerance)
+  if (skew_angle > kAxisTolerance) {
     fail("the axis of '" + act_name + "' is not normal to the revolute axes (" + str(skew_angle) + " rad off)");
+  }
 
-  if (std::max(tilt, skew_angle) > 1e-12)
-    notes_.push_back(who + ": axes parallel to " + str(tilt) + " rad and the actuator axis normal to " + str(skew_angle) +
-                     " rad; the loop is closed in the plane normal to '" + passive_name + "'");
+  if (std::max(tilt, skew_angle) > 1e-12) {
+    notes_.push_back(who + ": axes parallel to " + str(tilt) + " rad and the actuator axis normal to " +
+                     str(skew_angle) + " rad; the loop is closed in the plane normal to '" + passive_name + "'");
+  }
 
   PlaneBasis X;
   const Vector3 BP = P0 - B;
@@ -133,7 +148,8 @@ RrprModule::RrprModule(const ModuleSpec& spec, const std::string& source_file)
   geo_.c0 = X(O - B + r_axial);
   geo_.c1 = X(r - r_axial);
   geo_.c2 = X(a_c.cross(r));
-  const Vector2 e = X(e3), s0 = X(BP);
+  const Vector2 e = X(e3);
+  const Vector2 s0 = X(BP);
   geo_.eps = e.norm();
   geo_.e_hat = e / geo_.eps;
   const Vector2 n_hat(-geo_.e_hat.y(), geo_.e_hat.x());
@@ -144,18 +160,22 @@ RrprModule::RrprModule(const ModuleSpec& spec, const std::string& source_file)
 
   const double tiny = kCollapseTolerance * geo_.length_scale;
   if (geo_.c1.norm() <= tiny) fail("the cut point (origin of the actuator's child link) lies on the crank axis");
-  if (std::abs(geo_.sigma) <= tiny)
+  if (std::abs(geo_.sigma) <= tiny) {
     fail("at q = 0 the cut point lies on the normal from the passive pivot to the actuator line (collapsed triangle)");
-  const double a = 2.0 * geo_.c0.dot(geo_.c1), b = 2.0 * geo_.c0.dot(geo_.c2);
-  if (std::hypot(a, b) <= tiny * geo_.length_scale)
+  }
+  const double a = 2.0 * geo_.c0.dot(geo_.c1);
+  const double b = 2.0 * geo_.c0.dot(geo_.c2);
+  if (std::hypot(a, b) <= tiny * geo_.length_scale) {
     fail("the crank pivot coincides with the passive pivot in the plane: the actuator cannot move the crank");
+  }
 
   // The forward map's reference branch is the one that returns θ = 0 for u = 0.
   ref_branch_ = 1.0;
   std::array<double, 2> theta{};
   double sin_alpha = 0.0;
-  if (crankAngles(0.0, theta, sin_alpha) == Reach::Inside && std::abs(theta[1]) < std::abs(theta[0]))
+  if (crankAngles(0.0, theta, sin_alpha) == Reach::Inside && std::abs(theta[1]) < std::abs(theta[0])) {
     ref_branch_ = -1.0;
+  }
 }
 
 ModuleState RrprModule::createState() const {
@@ -175,9 +195,11 @@ void RrprModule::throwForActuator(double u, const char* why) const {
 
 void RrprModule::closeAt(double theta, double theta_dot, ModuleState& s) const {
   const PlanarGeometry& geo = geo_;
-  if (!std::isfinite(theta) || !std::isfinite(theta_dot))
+  if (!std::isfinite(theta) || !std::isfinite(theta_dot)) {
     throwOutside("crank angle y = " + str(theta) + " rad (velocity " + str(theta_dot) + ") is not finite");
-  const double c = std::cos(theta), sn = std::sin(theta);
+  }
+  const double c = std::cos(theta);
+  const double sn = std::sin(theta);
   const Vector2 p = geo.c0 + geo.c1 * c + geo.c2 * sn;  // P − B and its θ-derivatives
   const Vector2 p1 = geo.c2 * c - geo.c1 * sn;
   const Vector2 p2 = -(geo.c1 * c + geo.c2 * sn);
@@ -185,10 +207,11 @@ void RrprModule::closeAt(double theta, double theta_dot, ModuleState& s) const {
   // Book eq. 7.18 generalised: ℓ = σ + ε d is where P sits along the actuator line.
   const double ell2 = rho2 - geo.h * geo.h;
   const double tiny = kCollapseTolerance * geo.length_scale;
-  if (!(ell2 > tiny * tiny))
+  if (!(ell2 > tiny * tiny)) {
     throwOutside("crank angle y = " + str(theta) +
                  " rad is outside the workspace: the cut point reaches the passive pivot's normal to the actuator line "
                  "(collinear, degenerate triangle)");
+  }
   const double ell = geo.mode * std::sqrt(ell2);
   const Vector2 n_hat(-geo.e_hat.y(), geo.e_hat.x());
   const Vector2 w = ell * geo.e_hat + geo.h * n_hat;  // attachment point at φ = 0
@@ -226,11 +249,13 @@ RrprModule::Reach RrprModule::crankAngles(double u, std::array<double, 2>& theta
   if (geo.mode * ell <= kCollapseTolerance * geo.length_scale) return Reach::ThroughPivot;
   const double R2 = ell * ell + geo.h * geo.h;  // |P − B|² the actuator asks for (book eq. 3.21)
   // |p(θ)|² = k₀ + a cos θ + b sin θ + (second harmonic, zero for exactly parallel axes).
-  const double a = 2.0 * geo.c0.dot(geo.c1), b = 2.0 * geo.c0.dot(geo.c2);
+  const double a = 2.0 * geo.c0.dot(geo.c1);
+  const double b = 2.0 * geo.c0.dot(geo.c2);
   const double k0 = geo.c0.squaredNorm() + 0.5 * (geo.c1.squaredNorm() + geo.c2.squaredNorm());
   const double cos_alpha = (R2 - k0) / std::hypot(a, b);
   if (!(std::abs(cos_alpha) <= 1.0)) return Reach::BeyondTriangle;
-  const double alpha = std::acos(cos_alpha), psi = std::atan2(b, a);
+  const double alpha = std::acos(cos_alpha);
+  const double psi = std::atan2(b, a);
 
   // Book eq. 3.23: θ = ψ ± α. The second harmonic of a near-parallel URDF (~1e-10 relative)
   // shifts the roots by ~1e-11; a few Newton steps on |p(θ)|² = R² remove it.
@@ -240,7 +265,8 @@ RrprModule::Reach RrprModule::crankAngles(double u, std::array<double, 2>& theta
     double t = psi + (k == 0 ? ref_branch_ : -ref_branch_) * alpha;
     bool done = false;
     for (int it = 0; it < 6 && !done; ++it) {
-      const double c = std::cos(t), sn = std::sin(t);
+      const double c = std::cos(t);
+      const double sn = std::sin(t);
       const Vector2 p = geo.c0 + geo.c1 * c + geo.c2 * sn;
       const double slope = 2.0 * p.dot(geo.c2 * c - geo.c1 * sn);
       if (slope == 0.0) break;
@@ -270,22 +296,23 @@ void RrprModule::independentFromActuated(ConstVectorRef u, ModuleState& s) const
   std::array<double, 2> theta{};
   double sin_alpha = 0.0;
   switch (crankAngles(d, theta, sin_alpha)) {
-    case Reach::Inside:
-      break;
-    case Reach::NotFinite:
-      throwForActuator(d, " is not finite");
+    case Reach::Inside: break;
+    case Reach::NotFinite: throwForActuator(d, " is not finite");
     case Reach::ThroughPivot:
       throwForActuator(d, " is outside the workspace: it would move the cut point through the passive pivot");
     case Reach::BeyondTriangle:
       throwForActuator(d, " is outside the workspace: the crank cannot reach that actuator length");
   }
-  if (sin_alpha < kFoldTolerance)
-    throwForActuator(d, " gives the collinear (singular) configuration: both assembly modes meet and u does not "
-                        "determine the crank");
+  if (sin_alpha < kFoldTolerance) {
+    throwForActuator(d,
+                     " gives the collinear (singular) configuration: both assembly modes meet and u does not "
+                     "determine the crank");
+  }
   // The assembly mode continuous with the previous solution: the nearer of the two, unwrapped
   // around it so that y does not jump by 2π.
   const double prev = std::isfinite(s.y[0]) ? s.y[0] : 0.0;
-  const double d0 = wrapAngle(theta[0] - prev), d1 = wrapAngle(theta[1] - prev);
+  const double d0 = wrapAngle(theta[0] - prev);
+  const double d1 = wrapAngle(theta[1] - prev);
   closeAt(prev + (std::abs(d0) <= std::abs(d1) ? d0 : d1), 0.0, s);
 }
 
@@ -300,7 +327,8 @@ SubmechanismPtr numericalLambda(const ModuleSpec& spec, const std::string& sourc
   const int bc = model.jointIndex(spec.spanning_tree[roles.crank]);
   // Passive axis in the piston link's frame (the piston only translates relative to it).
   const Vector3 n = (model.joint_placement[ba].R.transpose() * model.axis[bp]).normalized();
-  const Vector3 e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+  const Vector3 e1 = n.unitOrthogonal();
+  const Vector3 e2 = n.cross(e1);
   ModuleSpec num = spec;
   num.type = "NUMERICAL";
   LoopConstraintSpec lc;

@@ -15,7 +15,8 @@ std::vector<int> activeIndices(const ModuleSpec& spec, const std::string& file) 
   std::vector<int> idx;
   for (const std::string& a : spec.active) {
     const int k = indexIn(spec.spanning_tree, a);
-    if (k < 0) throw ModelError(file, "module '" + spec.label() + "'", "active joint '" + a + "' is not in its spanning tree");
+    if (k < 0)
+      throw ModelError(file, "module '" + spec.label() + "'", "active joint '" + a + "' is not in its spanning tree");
     idx.push_back(k);
   }
   return idx;
@@ -25,14 +26,18 @@ int treeSize(const ModuleSpec& s) { return static_cast<int>(s.spanning_tree.size
 }  // namespace
 
 SerialModule::SerialModule(const ModuleSpec& spec, const std::string& source)
-    : Submechanism(spec, treeSize(spec), treeSize(spec), treeSize(spec), treeSize(spec), 0, activeIndices(spec, source)) {
-  if (spec.independent.size() != spec.spanning_tree.size())
+    : Submechanism(spec, treeSize(spec), treeSize(spec), treeSize(spec), treeSize(spec), 0,
+                   activeIndices(spec, source)) {
+  if (spec.independent.size() != spec.spanning_tree.size()) {
     throw ModelError(source, "module '" + spec.label() + "'",
                      "serial module lists " + std::to_string(spec.independent.size()) + " independent joints for " +
                          std::to_string(spec.spanning_tree.size()) + " spanning-tree joints");
+  }
   for (const std::string& y : spec.independent) {
     const int k = indexIn(spec.spanning_tree, y);
-    if (k < 0) throw ModelError(source, "module '" + spec.label() + "'", "independent joint '" + y + "' is not in its spanning tree");
+    if (k < 0)
+      throw ModelError(source, "module '" + spec.label() + "'",
+                       "independent joint '" + y + "' is not in its spanning tree");
     q_of_y_.push_back(k);
   }
 }
@@ -54,16 +59,18 @@ void SerialModule::independentFromActuated(ConstVectorRef u, ModuleState& s) con
   // their previous value (a serial module is normally fully actuated, p = m).
   for (int r = 0; r < p(); ++r) {
     const int qi = activeIndex()[r];
-    for (int j = 0; j < m(); ++j)
+    for (int j = 0; j < m(); ++j) {
       if (q_of_y_[j] == qi) s.y[j] = u[r];
+    }
   }
   s.yd.setZero();
   closure(s.y, s.yd, s);
 }
 
 FreeFlyerModule::FreeFlyerModule(const ModuleSpec& spec) : Submechanism(spec, 7, 6, 7, 6, 0, {}) {
-  if (!spec.active.empty())
+  if (!spec.active.empty()) {
     throw ModelError("", "module '" + spec.label() + "'", "a free-flyer module (3T+3R) has no actuated joints");
+  }
 }
 
 ModuleState FreeFlyerModule::createState() const {

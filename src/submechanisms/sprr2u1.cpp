@@ -18,15 +18,15 @@ namespace spindle {
 
 namespace {
 
-using detail::indexOf;
-using detail::str;
-using detail::moduleLabel;
-using detail::rotation;
 using detail::angleAbout;
-using detail::revoluteTwist;
-using detail::pointVelocity;
+using detail::indexOf;
+using detail::moduleLabel;
 using detail::pointAcceleration;
 using detail::pointAlong;
+using detail::pointVelocity;
+using detail::revoluteTwist;
+using detail::rotation;
+using detail::str;
 
 using Vector2 = Eigen::Vector2d;
 using Matrix2 = Eigen::Matrix2d;
@@ -43,14 +43,6 @@ constexpr double kOffsetTolerance = 1e-2;  // |cos ∠(rod, t)| at q = 0
 constexpr double kMeetTolerance = 1e-6;
 // Below this [× length scale] a distance has collapsed: singular configuration or workspace edge.
 constexpr double kCollapseTolerance = 1e-9;
-
-
-
-
-
-
-
-
 
 struct LegRoles {
   int b1 = -1, b2 = -1, act = -1;  // tree bodies
@@ -111,12 +103,13 @@ const char* Sprr2u1Module::placeRodEnd(const Leg& leg, double beta, LegState& l)
   return nullptr;
 }
 
-const char* Sprr2u1Module::pointRod(const Leg& leg, LegState& l) const {
+const char* Sprr2u1Module::pointRod(const Leg& leg, LegState& l) {
   const Vector3 rod = l.k - leg.s;
   const Vector3 a2 = leg.R12 * leg.a2;  // B_i2 axis in the B_i1 link
   const Vector3 rod_end = leg.R12 * (leg.o + l.stroke * leg.a);
-  if (!pointAlong(leg.a1, a2, rod_end, leg.R1.transpose() * rod, leg.u_branch, l.b1, l.b2))
+  if (!pointAlong(leg.a1, a2, rod_end, leg.R1.transpose() * rod, leg.u_branch, l.b1, l.b2)) {
     return "the S joint cannot point the rod at the offset link";
+  }
   const Matrix3 R_b1 = leg.R1 * rotation(leg.a1, l.b1);
   l.w1 = leg.R1 * leg.a1;
   l.w2 = R_b1 * a2;
@@ -124,13 +117,15 @@ const char* Sprr2u1Module::pointRod(const Leg& leg, LegState& l) const {
   Matrix3 J;
   J << l.w1.cross(rod), l.w2.cross(rod), l.w3;
   l.lu.compute(J);
-  if (!(std::abs(l.lu.determinant()) > kCollapseTolerance * rod.squaredNorm()))
+  if (!(std::abs(l.lu.determinant()) > kCollapseTolerance * rod.squaredNorm())) {
     return "the rod is aligned with the first axis of its S joint (singular S joint)";
+  }
   l.x_E = l.lu.solve(leg.r * l.t);
   const Vector3 g = l.w3.cross(l.tau);
   l.den = l.x_E[0] * l.w1.dot(g) + l.x_E[1] * l.w2.dot(g) + l.w3.dot(l.n.cross(l.tau));
-  if (!(std::abs(l.den) > kCollapseTolerance))
+  if (!(std::abs(l.den) > kCollapseTolerance)) {
     return "the rod is tangent to the offset link's circle (edge of the workspace)";
+  }
   return nullptr;
 }
 
@@ -164,7 +159,7 @@ const char* Sprr2u1Module::solveLeg(const Leg& leg, const Pose& foot, LegState& 
   return std::abs(l.w3.dot(l.tau)) <= 1e-13 ? nullptr : "the rod-end condition did not converge";
 }
 
-void Sprr2u1Module::legRates(const LegState& l, const Motion& V_F, double& e_dot, Vector3& x) const {
+void Sprr2u1Module::legRates(const LegState& l, const Motion& V_F, double& e_dot, Vector3& x) {
   // k̇ = J ẋ_leg must equal the velocity of the E-link point k, which is v_F(k) + ė r t, and the
   // rod must stay perpendicular to τ: (ω_rod × w3)·τ + w3·(ω_E × τ) = 0. Both are linear in ė.
   const Vector3 x_F = l.lu.solve(pointVelocity(V_F, l.k));
@@ -198,8 +193,9 @@ void Sprr2u1Module::fail(const std::string& reason) const {
 
 Vector2 Sprr2u1Module::actuated(const Vector2& y) const {
   Vector2 u;
-  if (const char* why = evaluateActuators(y, u, nullptr))
+  if (const char* why = evaluateActuators(y, u, nullptr)) {
     fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
+  }
   return u;
 }
 
@@ -209,8 +205,9 @@ Vector2 Sprr2u1Module::rodLengths(const Vector2& y) const {
   Vector2 d;
   for (int i = 0; i < 2; ++i) {
     LegState l;
-    if (const char* why = solveLeg(legs_[i], foot, l))
+    if (const char* why = solveLeg(legs_[i], foot, l)) {
       fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
+    }
     d[i] = l.length;
   }
   return d;
@@ -219,8 +216,9 @@ Vector2 Sprr2u1Module::rodLengths(const Vector2& y) const {
 Matrix2 Sprr2u1Module::actuatorJacobian(const Vector2& y) const {
   Vector2 u;
   Matrix2 A;
-  if (const char* why = evaluateActuators(y, u, &A))
+  if (const char* why = evaluateActuators(y, u, &A)) {
     fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
+  }
   return A;
 }
 
@@ -236,6 +234,9 @@ const char* Sprr2u1Module::solveForward(const Vector2& u, Vector2& y, int max_it
       options_.tolerance, kCollapseTolerance);
 }
 
+// Reads the geometry from the URDF with a named ModelError for each way it can fail to be a
+// 2-SPRR+1U: a long, linear sequence of checks, which split up would only scatter.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_file, const Sprr2u1Options& options)
     : Submechanism(spec, kJoints, kJoints, 2, 2, 2,
                    [&] {
@@ -249,21 +250,29 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
   const std::string& file = spec.file_path;
   const auto count = [](const std::vector<std::string>& v) { return std::to_string(v.size()); };
   if (file.empty()) throw ModelError(source_file, who, "a 2-SPRR+1U module needs a file_path to its URDF");
-  if (spec.spanning_tree.size() != kJoints)
+  if (spec.spanning_tree.size() != kJoints) {
     throw ModelError(source_file, who,
                      "a 2-SPRR+1U module has 10 spanning-tree joints (roll, pitch and per leg E, B1, B2, Act), not " +
                          count(spec.spanning_tree));
-  if (spec.independent.size() != 2)
-    throw ModelError(source_file, who, "a 2-SPRR+1U module has two independent joints (roll, pitch), not " +
-                                           count(spec.independent));
-  if (spec.active.size() != 2)
-    throw ModelError(source_file, who, "a 2-SPRR+1U module has two active joints (the rods), not " + count(spec.active));
-  for (const std::string& a : spec.active)
-    if (indexOf(spec.spanning_tree, a) < 0)
+  }
+  if (spec.independent.size() != 2) {
+    throw ModelError(source_file, who,
+                     "a 2-SPRR+1U module has two independent joints (roll, pitch), not " + count(spec.independent));
+  }
+  if (spec.active.size() != 2) {
+    throw ModelError(source_file, who,
+                     "a 2-SPRR+1U module has two active joints (the rods), not " + count(spec.active));
+  }
+  for (const std::string& a : spec.active) {
+    if (indexOf(spec.spanning_tree, a) < 0) {
       throw ModelError(source_file, who, "active joint '" + a + "' is not in its spanning tree");
-  for (const std::string& y : spec.independent)
-    if (indexOf(spec.spanning_tree, y) < 0)
+    }
+  }
+  for (const std::string& y : spec.independent) {
+    if (indexOf(spec.spanning_tree, y) < 0) {
       throw ModelError(source_file, who, "independent joint '" + y + "' is not in its spanning tree");
+    }
+  }
 
   // The file is the module URDF or a spanning tree that contains the module; the module's base is
   // the link that carries the roll joint, and only the module's joints are looked at.
@@ -273,13 +282,16 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
   const auto revolute = [&](int body) { return model.joint_type[body] == JointType::Revolute; };
 
   // The central U: the independent joint on the root carries the other.
-  const int j0 = model.jointIndex(spec.independent[0]), j1 = model.jointIndex(spec.independent[1]);
-  const int roll = coord(model.parent[j0]) < 0 ? j0 : j1, pitch = roll == j0 ? j1 : j0;
+  const int j0 = model.jointIndex(spec.independent[0]);
+  const int j1 = model.jointIndex(spec.independent[1]);
+  const int roll = coord(model.parent[j0]) < 0 ? j0 : j1;
+  const int pitch = roll == j0 ? j1 : j0;
   const int base = model.parent[roll];
   const auto inModule = [&](int body) { return coord(body) >= 0; };
-  if (coord(base) >= 0 || model.parent[pitch] != roll)
+  if (coord(base) >= 0 || model.parent[pitch] != roll) {
     bad("the independent joints '" + spec.independent[0] + "' and '" + spec.independent[1] +
         "' must form a chain from the root link (roll, then pitch)");
+  }
   if (!revolute(roll) || !revolute(pitch)) bad("roll and pitch must be revolute joints");
   y_roll_ = roll == j0 ? 0 : 1;
   y_pitch_ = 1 - y_roll_;
@@ -301,39 +313,47 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
   std::vector<int> e_joints;
   for (int b : model.children[pitch]) {
     if (!inModule(b)) continue;
-    if (!revolute(b) || !model.children[b].empty())
+    if (!revolute(b) || !model.children[b].empty()) {
       bad("'" + model.joint_name[b] + "' hangs from the foot (the link of pitch joint '" + model.joint_name[pitch] +
           "') but is not a revolute leaf E_i");
+    }
     e_joints.push_back(b);
   }
-  if (e_joints.size() != 2 || model.children[roll].size() != 1)
+  if (e_joints.size() != 2 || model.children[roll].size() != 1) {
     bad("the foot (the link of pitch joint '" + model.joint_name[pitch] + "') must carry exactly two revolutes E_i");
+  }
   // Shank side: every other child of the root is the first revolute of an S joint.
   std::vector<LegRoles> chains;
   for (int b : model.children[base]) {
     if (b == roll || !inModule(b)) continue;
     LegRoles c;
     c.b1 = b;
-    if (!revolute(b) || model.children[b].size() != 1)
+    if (!revolute(b) || model.children[b].size() != 1) {
       bad("'" + model.joint_name[b] + "' must be a revolute with one child joint (B_i1)");
+    }
     c.b2 = model.children[b][0];
-    if (!revolute(c.b2) || model.children[c.b2].size() != 1)
+    if (!revolute(c.b2) || model.children[c.b2].size() != 1) {
       bad("'" + model.joint_name[c.b2] + "' must be a revolute with one child joint (B_i2)");
+    }
     c.act = model.children[c.b2][0];
-    if (model.joint_type[c.act] != JointType::Prismatic || !model.children[c.act].empty())
+    if (model.joint_type[c.act] != JointType::Prismatic || !model.children[c.act].empty()) {
       bad("'" + model.joint_name[c.act] + "' must be a prismatic rod ending the leg (Act_i)");
+    }
     chains.push_back(c);
   }
   if (chains.size() != 2) bad("the root link must carry exactly two legs B_i1-B_i2-Act_i besides the roll joint");
 
   length_scale_ = 0.0;
-  for (const LegRoles& c : chains) length_scale_ = std::max(length_scale_, (data.oMi[c.act].p - data.oMi[c.b1].p).norm());
+  for (const LegRoles& c : chains)
+    length_scale_ = std::max(length_scale_, (data.oMi[c.act].p - data.oMi[c.b1].p).norm());
   if (!(length_scale_ > 0.0)) bad("the rods have zero length at q = 0");
 
   // The U axes must meet (the foot turns about a point).
   {
-    const Vector3 p1 = X_roll_.p, w1 = X_roll_.R * a_roll_;
-    const Vector3 p2 = X_roll_.act(X_pitch_.p), w2 = X_roll_.R * X_pitch_.R * a_pitch_;
+    const Vector3 p1 = X_roll_.p;
+    const Vector3 w1 = X_roll_.R * a_roll_;
+    const Vector3 p2 = X_roll_.act(X_pitch_.p);
+    const Vector3 w2 = X_roll_.R * X_pitch_.R * a_pitch_;
     const Vector3 w = w1.cross(w2);
     if (w.norm() < 1e-6) bad("the roll and pitch axes are parallel");
     const double miss = std::abs((p2 - p1).dot(w)) / w.norm();
@@ -345,7 +365,8 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
     const auto chain = std::find_if(chains.begin(), chains.end(), [&](const LegRoles& c) { return c.act == act; });
     if (chain == chains.end()) bad("active joint '" + spec.active[i] + "' is not the rod of a leg");
     Leg& leg = legs_[i];
-    const int b1 = chain->b1, b2 = chain->b2;
+    const int b1 = chain->b1;
+    const int b2 = chain->b2;
     leg.iB1 = coord(b1);
     leg.iB2 = coord(b2);
     leg.iAct = coord(act);
@@ -353,15 +374,18 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
     // S joint: two revolutes with a common centre s.
     const SE3& X1 = model.joint_placement[b1];
     const SE3& X12 = model.joint_placement[b2];
-    if (X12.p.norm() > kCollapseTolerance * length_scale_)
-      bad("'" + model.joint_name[b1] + "' and '" + model.joint_name[b2] + "' must share their origin (the S joint centre)");
+    if (X12.p.norm() > kCollapseTolerance * length_scale_) {
+      bad("'" + model.joint_name[b1] + "' and '" + model.joint_name[b2] +
+          "' must share their origin (the S joint centre)");
+    }
     leg.s = X1.p;
     leg.R1 = X1.R;
     leg.a1 = model.axis[b1];
     leg.R12 = X12.R;
     leg.a2 = model.axis[b2];
-    if ((leg.a1.cross(leg.R12 * leg.a2)).norm() < 1e-6)
+    if ((leg.a1.cross(leg.R12 * leg.a2)).norm() < 1e-6) {
       bad("'" + model.joint_name[b1] + "' and '" + model.joint_name[b2] + "' have parallel axes");
+    }
     leg.o = model.joint_placement[act].p;
     leg.a = model.joint_placement[act].R * model.axis[act];
     const double oa = leg.o.dot(leg.a);
@@ -379,22 +403,28 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
     leg.c = XE.p + leg.n * leg.n.dot(k0_foot - XE.p);
     const Vector3 radial = k0_foot - leg.c;
     leg.r = radial.norm();
-    if (leg.r < kCollapseTolerance * length_scale_)
+    if (leg.r < kCollapseTolerance * length_scale_) {
       bad("the end of rod '" + spec.active[i] + "' lies on the axis of '" + model.joint_name[e] +
           "' (no offset link: that is a 2-SPU+1U)");
+    }
     leg.m0 = radial / leg.r;
 
     // The revolute at the rod end: its axis τ is perpendicular to the rod and, in the book, the
     // circle's tangent t; the URDFs' rounding leaves the rod up to 1.3e-3 rad off t, so τ is t made
     // perpendicular to the rod at q = 0. τ is fixed in the E link: constant in (n̂, m̂, t).
-    const Vector3 n0 = T_foot0.R * leg.n, m0 = T_foot0.R * leg.m0, c0 = T_foot0.act(leg.c);
-    const Vector3 t0 = n0.cross(m0), rod0 = data.oMi[b2].R * leg.a;
+    const Vector3 n0 = T_foot0.R * leg.n;
+    const Vector3 m0 = T_foot0.R * leg.m0;
+    const Vector3 c0 = T_foot0.act(leg.c);
+    const Vector3 t0 = n0.cross(m0);
+    const Vector3 rod0 = data.oMi[b2].R * leg.a;
     const double tilt = std::abs(t0.dot(rod0));
-    if (tilt > kOffsetTolerance)
-      bad("rod '" + spec.active[i] + "' is not perpendicular to the tangent of its offset link's circle at q = 0 (cosine " +
-          str(tilt) + ")");
-    if ((leg.s - c0).dot(m0) <= 0.0)
+    if (tilt > kOffsetTolerance) {
+      bad("rod '" + spec.active[i] +
+          "' is not perpendicular to the tangent of its offset link's circle at q = 0 (cosine " + str(tilt) + ")");
+    }
+    if ((leg.s - c0).dot(m0) <= 0.0) {
       bad("rod '" + spec.active[i] + "' is assembled on the far side of its circle (farthest-point branch)");
+    }
     const Vector3 tau0 = (t0 - t0.dot(rod0) * rod0).normalized();
     leg.tau = Vector3(tau0.dot(n0), tau0.dot(m0), tau0.dot(t0));
     leg.tau_plane = std::hypot(leg.tau[1], leg.tau[2]);
@@ -402,7 +432,8 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
     leg.rod_through_s = leg.o.cross(leg.a).norm() <= kCollapseTolerance * leg.o.norm();
     // Of the two rod-end solutions of the closed form, the one nearer to q = 0's.
     {
-      const Vector3 delta = leg.s - c0, delta_p = delta - n0 * n0.dot(delta);
+      const Vector3 delta = leg.s - c0;
+      const Vector3 delta_p = delta - n0 * n0.dot(delta);
       const double beta0 = angleAbout(n0, delta_p, m0);
       const double chi = (leg.tau[1] * leg.r - leg.tau[0] * n0.dot(delta)) / (delta_p.norm() * leg.tau_plane);
       const auto miss = [&](double sign) {
@@ -416,8 +447,9 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
     if (std::abs(side) < 1e-6) bad("the S joint of rod '" + spec.active[i] + "' is singular at q = 0");
     leg.u_branch = side > 0.0 ? 1.0 : -1.0;
   }
-  if (legs_[0].iE == legs_[1].iE)
+  if (legs_[0].iE == legs_[1].iE) {
     bad("both rods end at the foot-side revolute '" + spec.spanning_tree[legs_[0].iE] + "'");
+  }
 
   // The reference configuration must close with q = 0 (up to the URDF's rounding).
   ModuleState s0 = Submechanism::createState();
@@ -427,9 +459,10 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
   } catch (const NumericalError& e) {
     bad(std::string("y = 0 is outside the workspace: ") + e.reason());
   }
-  if (s0.q.cwiseAbs().maxCoeff() > 1e-9)
+  if (s0.q.cwiseAbs().maxCoeff() > 1e-9) {
     bad("the URDF is not assembled at q = 0 (closure at y = 0 moves the passive joints by " +
         str(s0.q.cwiseAbs().maxCoeff()) + ")");
+  }
 }
 
 ModuleState Sprr2u1Module::createState() const {
@@ -441,7 +474,8 @@ ModuleState Sprr2u1Module::createState() const {
 
 void Sprr2u1Module::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const {
   if (y.size() != 2 || yd.size() != 2) fail("closure needs y and ẏ of size 2");
-  const Vector2 y2 = y, yd2 = yd;
+  const Vector2 y2 = y;
+  const Vector2 yd2 = yd;
   closeAt(y2, yd2, s);
 }
 
@@ -453,7 +487,8 @@ void Sprr2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s)
   const Motion A_F = (yd[y_roll_] * yd[y_pitch_]) * foot.xi_roll.cross(foot.xi_pitch);
 
   // Everything goes into locals first, so that s stays untouched if y is outside the workspace.
-  VectorQ q = VectorQ::Zero(), g = VectorQ::Zero();
+  VectorQ q = VectorQ::Zero();
+  VectorQ g = VectorQ::Zero();
   MatrixG G = MatrixG::Zero();
   q[i_roll_] = y[y_roll_];
   q[i_pitch_] = y[y_pitch_];
@@ -462,8 +497,9 @@ void Sprr2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s)
 
   for (const Leg& leg : legs_) {
     LegState l;
-    if (const char* why = solveLeg(leg, foot, l))
+    if (const char* why = solveLeg(leg, foot, l)) {
       fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
+    }
     // Positions: E turns m₀ onto m̂ on the foot.
     q[leg.iE] = angleAbout(leg.n, leg.m0, foot.R.transpose() * l.m);
     q[leg.iB1] = l.b1;
@@ -492,14 +528,20 @@ void Sprr2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s)
     const Vector3 v_k = pointVelocity(V_E, l.k);
     const Vector3 a_k0 = pointAcceleration(A_E0, V_E, l.k);
     // The leg: k̈ = J q̈ + (J̇ q̇), J̇ q̇ from the twists of the chain B_i1, B_i2, Act_i.
-    const Motion xi1 = revoluteTwist(l.w1, leg.s), xi2 = revoluteTwist(l.w2, leg.s), xi3(Vector3::Zero(), l.w3);
-    const Motion V1 = x[0] * xi1, V2 = V1 + x[1] * xi2, V_A = V2 + x[2] * xi3;
+    const Motion xi1 = revoluteTwist(l.w1, leg.s);
+    const Motion xi2 = revoluteTwist(l.w2, leg.s);
+    const Motion xi3(Vector3::Zero(), l.w3);
+    const Motion V1 = x[0] * xi1;
+    const Motion V2 = V1 + x[1] * xi2;
+    const Motion V_A = V2 + x[2] * xi3;
     const Motion bias = x[1] * V1.cross(xi2) + x[2] * V2.cross(xi3);
     const Vector3 acc0 = l.lu.solve(a_k0 - pointVelocity(bias, l.k) - V_A.w.cross(v_k));
     // The rod-end condition w3·τ = 0 twice differentiated (w3 turns with the rod, τ with E).
-    const Vector3 w_rod = V_A.w, w_E = V_E.w;
+    const Vector3 w_rod = V_A.w;
+    const Vector3 w_E = V_E.w;
     const Vector3 dw_rod0 = acc0[0] * l.w1 + acc0[1] * l.w2 + bias.w;
-    const Vector3 w3_dot = w_rod.cross(l.w3), tau_dot = w_E.cross(l.tau);
+    const Vector3 w3_dot = w_rod.cross(l.w3);
+    const Vector3 tau_dot = w_E.cross(l.tau);
     const double h_dd0 = (dw_rod0.cross(l.w3) + w_rod.cross(w3_dot)).dot(l.tau) + 2.0 * w3_dot.dot(tau_dot) +
                          l.w3.dot(A_E0.w.cross(l.tau) + w_E.cross(tau_dot));
     const double e_ddot = -h_dd0 / l.den;
@@ -522,8 +564,9 @@ void Sprr2u1Module::independentFromActuated(ConstVectorRef u, ModuleState& s) co
   const Vector2 u2 = u;
   if (!u2.allFinite()) fail("actuator values u are not finite");
   Vector2 y = s.y.size() == 2 && s.y.allFinite() ? Vector2(s.y) : Vector2::Zero();
-  if (const char* why = solveForward(u2, y, options_.max_iterations))
+  if (const char* why = solveForward(u2, y, options_.max_iterations)) {
     fail("actuator values u = (" + str(u2[0]) + ", " + str(u2[1]) + ") m: " + why);
+  }
   const Vector2 zero = Vector2::Zero();
   closeAt(y, zero, s);
 }
@@ -531,9 +574,10 @@ void Sprr2u1Module::independentFromActuated(ConstVectorRef u, ModuleState& s) co
 std::vector<Vector2> Sprr2u1Module::forwardSolutions(const Vector2& u) const {
   std::vector<Vector2> found;
   const int n = std::max(options_.seed_grid, 2);
-  const double pi = std::numbers::pi, step = 2.0 * pi / n;
+  const double pi = std::numbers::pi;
+  const double step = 2.0 * pi / n;
   const auto wrap = [&](double a) { return std::remainder(a, 2.0 * pi); };
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       Vector2 y(-pi + (i + 0.5) * step, -pi + (j + 0.5) * step);
       // Coarse seeds need more steps than the warm-started forward map.
@@ -544,6 +588,7 @@ std::vector<Vector2> Sprr2u1Module::forwardSolutions(const Vector2& u) const {
       });
       if (!known) found.push_back(y);
     }
+  }
   std::sort(found.begin(), found.end(), [](const Vector2& a, const Vector2& b) { return a.norm() < b.norm(); });
   return found;
 }

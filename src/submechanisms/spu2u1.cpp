@@ -19,14 +19,13 @@ namespace spindle {
 namespace {
 
 using detail::indexOf;
-using detail::str;
 using detail::moduleLabel;
-using detail::rotation;
-using detail::angleAbout;
-using detail::revoluteTwist;
-using detail::pointVelocity;
 using detail::pointAcceleration;
 using detail::pointAlong;
+using detail::pointVelocity;
+using detail::revoluteTwist;
+using detail::rotation;
+using detail::str;
 
 using Vector2 = Eigen::Vector2d;
 using Matrix2 = Eigen::Matrix2d;
@@ -37,13 +36,6 @@ using MatrixG = Eigen::Matrix<double, kJoints, 2>;
 
 // Below this [× length scale] a distance has collapsed: singular configuration or workspace edge.
 constexpr double kCollapseTolerance = 1e-9;
-
-
-
-
-
-
-
 
 struct LegRoles {
   int b1 = -1, b2 = -1, act = -1;
@@ -63,7 +55,7 @@ struct Spu2u1Module::LegState {
   Vector3 k;  // rod end = platform point f
   double length = 0.0, stroke = 0.0;
   double b1 = 0.0, b2 = 0.0;
-  Vector3 w1, w2, w3;  // S axes and rod axis
+  Vector3 w1, w2, w3;               // S axes and rod axis
   Eigen::PartialPivLU<Matrix3> lu;  // of J = [w1 × (k − s), w2 × (k − s), w3]
 };
 
@@ -91,8 +83,9 @@ const char* Spu2u1Module::solveLeg(const Leg& leg, const Pose& P, LegState& l) c
   l.stroke = -oa + leg.stroke_sign * std::sqrt(disc);
   const Vector3 a2 = leg.R12 * leg.a2;
   const Vector3 rod_end = leg.R12 * (leg.o + l.stroke * leg.a);
-  if (!pointAlong(leg.a1, a2, rod_end, leg.R1.transpose() * rod, leg.u_branch, l.b1, l.b2))
+  if (!pointAlong(leg.a1, a2, rod_end, leg.R1.transpose() * rod, leg.u_branch, l.b1, l.b2)) {
     return "the S joint cannot point the rod at the platform point";
+  }
   const Matrix3 R_b1 = leg.R1 * rotation(leg.a1, l.b1);
   l.w1 = leg.R1 * leg.a1;
   l.w2 = R_b1 * a2;
@@ -100,8 +93,9 @@ const char* Spu2u1Module::solveLeg(const Leg& leg, const Pose& P, LegState& l) c
   Matrix3 J;
   J << l.w1.cross(rod), l.w2.cross(rod), l.w3;
   l.lu.compute(J);
-  if (!(std::abs(l.lu.determinant()) > kCollapseTolerance * rod.squaredNorm()))
+  if (!(std::abs(l.lu.determinant()) > kCollapseTolerance * rod.squaredNorm())) {
     return "the rod is aligned with the first axis of its S joint (singular S joint)";
+  }
   return nullptr;
 }
 
@@ -127,8 +121,9 @@ void Spu2u1Module::fail(const std::string& reason) const {
 
 Vector2 Spu2u1Module::actuated(const Vector2& y) const {
   Vector2 u;
-  if (const char* why = evaluateActuators(y, u, nullptr))
+  if (const char* why = evaluateActuators(y, u, nullptr)) {
     fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
+  }
   return u;
 }
 
@@ -138,8 +133,9 @@ Vector2 Spu2u1Module::rodLengths(const Vector2& y) const {
   Vector2 d;
   for (int i = 0; i < 2; ++i) {
     LegState l;
-    if (const char* why = solveLeg(legs_[i], P, l))
+    if (const char* why = solveLeg(legs_[i], P, l)) {
       fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
+    }
     d[i] = l.length;
   }
   return d;
@@ -148,17 +144,21 @@ Vector2 Spu2u1Module::rodLengths(const Vector2& y) const {
 Matrix2 Spu2u1Module::actuatorJacobian(const Vector2& y) const {
   Vector2 u;
   Matrix2 A;
-  if (const char* why = evaluateActuators(y, u, &A))
+  if (const char* why = evaluateActuators(y, u, &A)) {
     fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
+  }
   return A;
 }
 
 const char* Spu2u1Module::solveForward(const Vector2& u, Vector2& y) const {
   return detail::dampedNewton2(
-      [this](const Vector2& yy, Vector2& uu, Matrix2* A) { return evaluateActuators(yy, uu, A); }, u, y, options_.max_iterations,
-      options_.tolerance, kCollapseTolerance);
+      [this](const Vector2& yy, Vector2& uu, Matrix2* A) { return evaluateActuators(yy, uu, A); }, u, y,
+      options_.max_iterations, options_.tolerance, kCollapseTolerance);
 }
 
+// Reads the geometry from the URDF with a named ModelError for each way it can fail to be a
+// 2-SPU+1U: a long, linear sequence of checks, which split up would only scatter.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_file, const Spu2u1Options& options)
     : Submechanism(spec, kJoints, kJoints, 2, 2, 2,
                    [&] {
@@ -172,38 +172,51 @@ Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_fil
   const std::string& file = spec.file_path;
   const auto count = [](const std::vector<std::string>& v) { return std::to_string(v.size()); };
   if (file.empty()) throw ModelError(source_file, who, "a 2-SPU+1U module needs a file_path to its URDF");
-  if (spec.spanning_tree.size() != kJoints)
+  if (spec.spanning_tree.size() != kJoints) {
     throw ModelError(source_file, who,
                      "a 2-SPU+1U module has 8 spanning-tree joints (the two U joints and per leg B1, B2, Act), not " +
                          count(spec.spanning_tree));
-  if (spec.independent.size() != 2)
-    throw ModelError(source_file, who, "a 2-SPU+1U module has two independent joints (the U), not " + count(spec.independent));
-  if (spec.active.size() != 2)
+  }
+  if (spec.independent.size() != 2) {
+    throw ModelError(source_file, who,
+                     "a 2-SPU+1U module has two independent joints (the U), not " + count(spec.independent));
+  }
+  if (spec.active.size() != 2) {
     throw ModelError(source_file, who, "a 2-SPU+1U module has two active joints (the rods), not " + count(spec.active));
-  for (const std::string& a : spec.active)
-    if (indexOf(spec.spanning_tree, a) < 0)
+  }
+  for (const std::string& a : spec.active) {
+    if (indexOf(spec.spanning_tree, a) < 0) {
       throw ModelError(source_file, who, "active joint '" + a + "' is not in its spanning tree");
-  for (const std::string& y : spec.independent)
-    if (indexOf(spec.spanning_tree, y) < 0)
+    }
+  }
+  for (const std::string& y : spec.independent) {
+    if (indexOf(spec.spanning_tree, y) < 0) {
       throw ModelError(source_file, who, "independent joint '" + y + "' is not in its spanning tree");
+    }
+  }
 
   const Model model = loadUrdf(file);
   const auto bad = [&](const std::string& reason) { throw ModelError(file, who, reason + "; not a 2-SPU+1U"); };
   const auto misfit = [&](const std::string& reason) { throw NotClosedForm(file, who, reason); };
-  for (const std::string& j : spec.spanning_tree)
-    if (std::none_of(model.joint_name.begin(), model.joint_name.end(), [&](const std::string& n) { return n == j; }))
+  for (const std::string& j : spec.spanning_tree) {
+    if (std::none_of(model.joint_name.begin(), model.joint_name.end(), [&](const std::string& n) { return n == j; })) {
       bad("joint '" + j + "' is not in the URDF");
+    }
+  }
   const auto coord = [&](int body) { return body <= 0 ? -1 : indexOf(spec.spanning_tree, model.joint_name[body]); };
   const auto revolute = [&](int body) { return model.joint_type[body] == JointType::Revolute; };
   const auto inModule = [&](int body) { return coord(body) >= 0; };
 
   // The central U: the independent joint whose parent is outside the module carries the other.
-  const int j0 = model.jointIndex(spec.independent[0]), j1 = model.jointIndex(spec.independent[1]);
-  const int u1 = coord(model.parent[j0]) < 0 ? j0 : j1, u2 = u1 == j0 ? j1 : j0;
+  const int j0 = model.jointIndex(spec.independent[0]);
+  const int j1 = model.jointIndex(spec.independent[1]);
+  const int u1 = coord(model.parent[j0]) < 0 ? j0 : j1;
+  const int u2 = u1 == j0 ? j1 : j0;
   const int base = model.parent[u1];
-  if (coord(base) >= 0 || model.parent[u2] != u1)
+  if (coord(base) >= 0 || model.parent[u2] != u1) {
     bad("the independent joints '" + spec.independent[0] + "' and '" + spec.independent[1] +
         "' must form a chain from the module's base link");
+  }
   if (!revolute(u1) || !revolute(u2)) bad("the U joints must be revolute");
   y_u1_ = u1 == j0 ? 0 : 1;
   y_u2_ = 1 - y_u1_;
@@ -215,10 +228,13 @@ Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_fil
   a_u2_ = model.axis[u2];
   base_link_ = model.body_name[base];
   platform_link_ = model.body_name[u2];
-  for (int b : model.children[u1])
-    if (b != u2 && inModule(b)) bad("'" + model.joint_name[b] + "' hangs from the link of U joint '" + model.joint_name[u1] + "'");
-  for (int b : model.children[u2])
+  for (int b : model.children[u1]) {
+    if (b != u2 && inModule(b))
+      bad("'" + model.joint_name[b] + "' hangs from the link of U joint '" + model.joint_name[u1] + "'");
+  }
+  for (int b : model.children[u2]) {
     if (inModule(b)) bad("'" + model.joint_name[b] + "' hangs from the platform; the legs end in spherical cut joints");
+  }
 
   std::vector<LegRoles> chains;
   for (int b : model.children[base]) {
@@ -227,19 +243,23 @@ Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_fil
     c.b1 = b;
     const auto moduleChildren = [&](int body) {
       std::vector<int> out;
-      for (int k : model.children[body])
+      for (int k : model.children[body]) {
         if (inModule(k)) out.push_back(k);
+      }
       return out;
     };
     const std::vector<int> k1 = moduleChildren(b);
-    if (!revolute(b) || k1.size() != 1) bad("'" + model.joint_name[b] + "' must be a revolute with one child joint (B_i1)");
+    if (!revolute(b) || k1.size() != 1)
+      bad("'" + model.joint_name[b] + "' must be a revolute with one child joint (B_i1)");
     c.b2 = k1[0];
     const std::vector<int> k2 = moduleChildren(c.b2);
-    if (!revolute(c.b2) || k2.size() != 1)
+    if (!revolute(c.b2) || k2.size() != 1) {
       bad("'" + model.joint_name[c.b2] + "' must be a revolute with one child joint (B_i2)");
+    }
     c.act = k2[0];
-    if (model.joint_type[c.act] != JointType::Prismatic || !moduleChildren(c.act).empty())
+    if (model.joint_type[c.act] != JointType::Prismatic || !moduleChildren(c.act).empty()) {
       bad("'" + model.joint_name[c.act] + "' must be a prismatic rod ending the leg (Act_i)");
+    }
     chains.push_back(c);
   }
   if (chains.size() != 2) bad("the base link must carry exactly two legs B_i1-B_i2-Act_i besides the U");
@@ -251,7 +271,8 @@ Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_fil
   const SE3& T_p0 = data.oMi[u2];
 
   length_scale_ = 0.0;
-  for (const LegRoles& c : chains) length_scale_ = std::max(length_scale_, (data.oMi[c.act].p - data.oMi[c.b1].p).norm());
+  for (const LegRoles& c : chains)
+    length_scale_ = std::max(length_scale_, (data.oMi[c.act].p - data.oMi[c.b1].p).norm());
   if (!(length_scale_ > 0.0)) bad("the rods have zero length at q = 0");
   if ((X_u1_.R * a_u1_).cross(X_u1_.R * X_u2_.R * a_u2_).norm() < 1e-6) bad("the two U axes are parallel");
 
@@ -260,27 +281,31 @@ Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_fil
     const auto chain = std::find_if(chains.begin(), chains.end(), [&](const LegRoles& c) { return c.act == act; });
     if (chain == chains.end()) bad("active joint '" + spec.active[i] + "' is not the rod of a leg");
     Leg& leg = legs_[i];
-    const int b1 = chain->b1, b2 = chain->b2;
+    const int b1 = chain->b1;
+    const int b2 = chain->b2;
     leg.iB1 = coord(b1);
     leg.iB2 = coord(b2);
     leg.iAct = coord(act);
     const SE3& X1 = model.joint_placement[b1];
     const SE3& X12 = model.joint_placement[b2];
-    if (X12.p.norm() > kCollapseTolerance * length_scale_)
+    if (X12.p.norm() > kCollapseTolerance * length_scale_) {
       misfit("'" + model.joint_name[b1] + "' and '" + model.joint_name[b2] + "' do not share their origin (" +
              str(X12.p.norm()) + " m apart): no spherical joint at the base");
+    }
     leg.s = X1.p;
     leg.R1 = X1.R;
     leg.a1 = model.axis[b1];
     leg.R12 = X12.R;
     leg.a2 = model.axis[b2];
-    if (leg.a1.cross(leg.R12 * leg.a2).norm() < 1e-6)
+    if (leg.a1.cross(leg.R12 * leg.a2).norm() < 1e-6) {
       misfit("'" + model.joint_name[b1] + "' and '" + model.joint_name[b2] + "' have parallel axes");
+    }
     leg.o = model.joint_placement[act].p;
     leg.a = model.joint_placement[act].R * model.axis[act];
     const double oa = leg.o.dot(leg.a);
-    if (std::abs(oa) < 0.5 * leg.o.norm())
+    if (std::abs(oa) < 0.5 * leg.o.norm()) {
       misfit("the rod '" + spec.active[i] + "' does not point away from its S joint");
+    }
     leg.stroke_sign = oa > 0.0 ? 1.0 : -1.0;
     // The rod end at q = 0 is a point of the platform.
     leg.f = T_p0.inverse().act(data.oMi[act].p);
@@ -299,13 +324,15 @@ Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_fil
   } catch (const NumericalError& e) {
     misfit(std::string("y = 0 is outside the workspace: ") + e.reason());
   }
-  if (s0.q.cwiseAbs().maxCoeff() > 1e-9)
+  if (s0.q.cwiseAbs().maxCoeff() > 1e-9) {
     misfit("the closed form does not reproduce q = 0 at y = 0 (off by " + str(s0.q.cwiseAbs().maxCoeff()) + ")");
+  }
   const Matrix2 A0 = s0.Gu;
   const Eigen::JacobiSVD<Matrix2> svd(A0);
-  if (!(svd.singularValues()[1] > 1e-6 * svd.singularValues()[0]))
+  if (!(svd.singularValues()[1] > 1e-6 * svd.singularValues()[0])) {
     bad("the rods do not determine the platform at q = 0 (singular actuator Jacobian): do the rods end on link '" +
         platform_link_ + "'?");
+  }
 }
 
 ModuleState Spu2u1Module::createState() const {
@@ -317,7 +344,8 @@ ModuleState Spu2u1Module::createState() const {
 
 void Spu2u1Module::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const {
   if (y.size() != 2 || yd.size() != 2) fail("closure needs y and ẏ of size 2");
-  const Vector2 y2 = y, yd2 = yd;
+  const Vector2 y2 = y;
+  const Vector2 yd2 = yd;
   closeAt(y2, yd2, s);
 }
 
@@ -328,7 +356,8 @@ void Spu2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s) 
   // The platform's acceleration at ÿ = 0: the U₂ screw turns with the U₁ link.
   const Motion A_P = (yd[y_u1_] * yd[y_u2_]) * P.xi1.cross(P.xi2);
 
-  VectorQ q = VectorQ::Zero(), g = VectorQ::Zero();
+  VectorQ q = VectorQ::Zero();
+  VectorQ g = VectorQ::Zero();
   MatrixG G = MatrixG::Zero();
   q[i_u1_] = y[y_u1_];
   q[i_u2_] = y[y_u2_];
@@ -337,8 +366,9 @@ void Spu2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s) 
 
   for (const Leg& leg : legs_) {
     LegState l;
-    if (const char* why = solveLeg(leg, P, l))
+    if (const char* why = solveLeg(leg, P, l)) {
       fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
+    }
     q[leg.iB1] = l.b1;
     q[leg.iB2] = l.b2;
     q[leg.iAct] = l.stroke;
@@ -351,8 +381,12 @@ void Spu2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s) 
     // g: k̈ of the rod (J ẍ + bias) equals the platform point's acceleration at ÿ = 0.
     const Vector3 v_k = pointVelocity(V_P, l.k);
     const Vector3 x = l.lu.solve(v_k);
-    const Motion xi1 = revoluteTwist(l.w1, leg.s), xi2 = revoluteTwist(l.w2, leg.s), xi3(Vector3::Zero(), l.w3);
-    const Motion V1 = x[0] * xi1, V2 = V1 + x[1] * xi2, V_A = V2 + x[2] * xi3;
+    const Motion xi1 = revoluteTwist(l.w1, leg.s);
+    const Motion xi2 = revoluteTwist(l.w2, leg.s);
+    const Motion xi3(Vector3::Zero(), l.w3);
+    const Motion V1 = x[0] * xi1;
+    const Motion V2 = V1 + x[1] * xi2;
+    const Motion V_A = V2 + x[2] * xi3;
     const Motion bias = x[1] * V1.cross(xi2) + x[2] * V2.cross(xi3);
     const Vector3 acc = l.lu.solve(pointAcceleration(A_P, V_P, l.k) - pointVelocity(bias, l.k) - V_A.w.cross(v_k));
     g[leg.iB1] = acc[0];
@@ -372,8 +406,9 @@ void Spu2u1Module::independentFromActuated(ConstVectorRef u, ModuleState& s) con
   const Vector2 u2 = u;
   if (!u2.allFinite()) fail("actuator values u are not finite");
   Vector2 y = s.y.size() == 2 && s.y.allFinite() ? Vector2(s.y) : Vector2::Zero();
-  if (const char* why = solveForward(u2, y))
+  if (const char* why = solveForward(u2, y)) {
     fail("actuator values u = (" + str(u2[0]) + ", " + str(u2[1]) + ") m: " + why);
+  }
   const Vector2 zero = Vector2::Zero();
   closeAt(y, zero, s);
 }
@@ -384,7 +419,8 @@ namespace {
 // link), constraining its three translations relative to the platform link.
 SubmechanismPtr numericalSpu(const ModuleSpec& spec, const std::string& source_file, const std::string& why) {
   const Model model = loadUrdf(spec.file_path);
-  const int j0 = model.jointIndex(spec.independent[0]), j1 = model.jointIndex(spec.independent[1]);
+  const int j0 = model.jointIndex(spec.independent[0]);
+  const int j1 = model.jointIndex(spec.independent[1]);
   const int platform = model.parent[j1] == j0 ? j1 : j0;
   ModuleSpec num = spec;
   num.type = "NUMERICAL";

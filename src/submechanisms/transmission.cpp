@@ -21,8 +21,6 @@ namespace {
 using detail::indexOf;
 using detail::moduleLabel;
 
-
-
 // One dependence q_joint += multiplier · q_on + offset.
 struct Term {
   std::string on;
@@ -36,17 +34,19 @@ double number(const TiXmlElement* e, const char* name, double fallback, const st
   std::istringstream in(v);
   double x = 0.0;
   in >> x;
-  if (in.fail() || !(in >> std::ws).eof() || !std::isfinite(x))
+  if (in.fail() || !(in >> std::ws).eof() || !std::isfinite(x)) {
     throw ParseError(file, where, std::string("attribute ") + name + " = '" + v + "' is not a finite number");
+  }
   return x;
 }
 
 void collectTransmissions(const TiXmlElement* e, std::vector<const TiXmlElement*>& out) {
   for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-    if (std::string(c->Value()) == "transmission")
+    if (std::string(c->Value()) == "transmission") {
       out.push_back(c);
-    else
+    } else {
       collectTransmissions(c, out);
+    }
   }
 }
 
@@ -65,20 +65,26 @@ TransmissionModule::TransmissionModule(const ModuleSpec& spec, const std::string
   const std::string& file = spec.file_path;
   if (file.empty()) throw ModelError(source_file, who, "a TRANSMISSION module needs a file_path to its URDF");
   if (spec.independent.empty()) throw ModelError(source_file, who, "a TRANSMISSION module needs independent joints");
-  for (const std::string& a : spec.active)
-    if (indexOf(spec.spanning_tree, a) < 0)
+  for (const std::string& a : spec.active) {
+    if (indexOf(spec.spanning_tree, a) < 0) {
       throw ModelError(source_file, who, "active joint '" + a + "' is not in its spanning tree");
-  for (const std::string& y : spec.independent)
-    if (indexOf(spec.spanning_tree, y) < 0)
+    }
+  }
+  for (const std::string& y : spec.independent) {
+    if (indexOf(spec.spanning_tree, y) < 0) {
       throw ModelError(source_file, who, "independent joint '" + y + "' is not in its spanning tree");
+    }
+  }
 
   // Every module joint must be a 1-DOF joint of the URDF.
   const Model model = loadUrdf(file);
   for (const std::string& j : spec.spanning_tree) {
     const auto it = std::find(model.joint_name.begin(), model.joint_name.end(), j);
-    if (it == model.joint_name.end()) throw ModelError(file, who, "joint '" + j + "' is not a movable joint of the URDF");
-    if (model.joint_type[it - model.joint_name.begin()] == JointType::Floating)
+    if (it == model.joint_name.end())
+      throw ModelError(file, who, "joint '" + j + "' is not a movable joint of the URDF");
+    if (model.joint_type[it - model.joint_name.begin()] == JointType::Floating) {
       throw ModelError(file, who, "joint '" + j + "' is floating; a transmission couples 1-DOF joints");
+    }
   }
 
   // The couplings: <transmission> elements (urdfdom does not keep them) and mimic tags.
@@ -87,12 +93,14 @@ TransmissionModule::TransmissionModule(const ModuleSpec& spec, const std::string
   text << in.rdbuf();
   TiXmlDocument doc;
   doc.Parse(text.str().c_str());
-  if (doc.Error())
+  if (doc.Error()) {
     throw ParseError(file, "line " + std::to_string(doc.ErrorRow()), std::string("malformed XML: ") + doc.ErrorDesc());
+  }
   const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (!robot) throw ParseError(file, "<robot>", "no <robot> root element");
 
-  std::map<std::string, std::vector<Term>> from_transmission, from_mimic;
+  std::map<std::string, std::vector<Term>> from_transmission;
+  std::map<std::string, std::vector<Term>> from_mimic;
   std::vector<const TiXmlElement*> transmissions;
   collectTransmissions(robot, transmissions);
   for (const TiXmlElement* t : transmissions) {
@@ -116,32 +124,41 @@ TransmissionModule::TransmissionModule(const ModuleSpec& spec, const std::string
     const std::string where = std::string("joint '") + jn + "' <mimic>";
     const char* on = mimic->Attribute("joint");
     if (!on) throw ParseError(file, where, "no joint attribute");
-    from_mimic[jn].push_back({on, number(mimic, "multiplier", 1.0, file, where), number(mimic, "offset", 0.0, file, where)});
+    from_mimic[jn].push_back(
+        {on, number(mimic, "multiplier", 1.0, file, where), number(mimic, "offset", 0.0, file, where)});
   }
 
-  const int nn = n(), mm = m();
+  const int nn = n();
+  const int mm = m();
   G_ = MatrixX::Zero(nn, mm);
   offset_ = VectorX::Zero(nn);
   for (int i = 0; i < nn; ++i) {
     const std::string& j = spec.spanning_tree[i];
     const int yi = indexOf(spec.independent, j);
     if (yi >= 0) {
-      if (from_transmission.count(j) || from_mimic.count(j))
+      if (from_transmission.contains(j) || from_mimic.contains(j)) {
         notes_.push_back(who + ": independent joint '" + j + "' also has a coupling in " + file + "; it is ignored");
+      }
       G_(i, yi) = 1.0;
       continue;
     }
     const auto t = from_transmission.find(j);
     const auto mi = from_mimic.find(j);
-    const std::vector<Term>* terms = t != from_transmission.end() ? &t->second : mi != from_mimic.end() ? &mi->second : nullptr;
-    if (!terms)
+    const std::vector<Term>* terms = t != from_transmission.end() ? &t->second
+                                     : mi != from_mimic.end()     ? &mi->second
+                                                                  : nullptr;
+    if (!terms) {
       throw ModelError(file, who,
                        "joint '" + j + "' is neither independent nor coupled (no <transmission> <joint name=\"" + j +
                            "\"> with <depends_on> and no <mimic>)");
+    }
     for (const Term& term : *terms) {
       const int on = indexOf(spec.independent, term.on);
-      if (on < 0)
-        throw ModelError(file, who, "joint '" + j + "' depends on '" + term.on + "', which is not an independent joint of the module");
+      if (on < 0) {
+        throw ModelError(
+            file, who,
+            "joint '" + j + "' depends on '" + term.on + "', which is not an independent joint of the module");
+      }
       G_(i, on) += term.multiplier;
       offset_[i] += term.offset;
     }
@@ -158,12 +175,14 @@ TransmissionModule::TransmissionModule(const ModuleSpec& spec, const std::string
   if (pp < mm) throw ModelError(file, who, "fewer actuators than independent joints: u cannot determine y");
   const Eigen::JacobiSVD<MatrixX> svd(Gu, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const auto& sv = svd.singularValues();
-  if (!(sv[mm - 1] > 1e-12 * std::max(1.0, sv[0])))
+  if (!(sv[mm - 1] > 1e-12 * std::max(1.0, sv[0]))) {
     throw ModelError(file, who, "the actuated rows of the transmission are rank deficient: u does not determine y");
+  }
   Gu_pinv_ = svd.solve(MatrixX::Identity(pp, pp));
-  if (pp > mm && !spec.redundant_actuation)
+  if (pp > mm && !spec.redundant_actuation) {
     notes_.push_back(who + ": " + std::to_string(pp) + " actuators for " + std::to_string(mm) +
                      " independent joints; the forward map is the least-squares solution");
+  }
 }
 
 ModuleState TransmissionModule::createState() const {

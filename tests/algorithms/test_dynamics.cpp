@@ -170,12 +170,11 @@ TEST_P(TreeDynamics, EnergyRateEqualsJointPowerAlongSimulatedMotion) {
         (-energyAfter(2 * h) + 8.0 * energyAfter(h) - 8.0 * energyAfter(-h) + energyAfter(-2 * h)) / (12.0 * h);
     const double power = v.dot(tau);
     const double scale = std::max({1.0, std::abs(power), energyAfter(0.0)});
-    EXPECT_LT(std::abs(dEdt - power) / scale, kTol) << nm().name << " check " << check << ": dE/dt = " << dEdt
-                                                   << ", q̇ᵀτ = " << power;
+    EXPECT_LT(std::abs(dEdt - power) / scale, kTol)
+        << nm().name << " check " << check << ": dE/dt = " << dEdt << ", q̇ᵀτ = " << power;
     for (int s = 0; s < 10; ++s) rkmk4Step(m, d, tau, 1e-4, q, v);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, TreeDynamics, ::testing::Range(0, 4), [](const auto& info) {
-  return treeModels()[info.param].name;
-});
+INSTANTIATE_TEST_SUITE_P(Models, TreeDynamics, ::testing::Range(0, 4),
+                         [](const auto& info) { return treeModels()[info.param].name; });

@@ -30,10 +30,8 @@ SE3 placementAt(const Model& m, Data& d, const VectorX& q, int frame) {
 // The twist that moves T0 to T in the given representation, as a vector (log map).
 Vector6 twistBetween(const SE3& T0, const SE3& T, ReferenceFrame ref) {
   switch (ref) {
-    case ReferenceFrame::Body:
-      return logSE3(T0.inverse() * T).toVector();
-    case ReferenceFrame::Space:
-      return logSE3(T * T0.inverse()).toVector();
+    case ReferenceFrame::Body: return logSE3(T0.inverse() * T).toVector();
+    case ReferenceFrame::Space: return logSE3(T * T0.inverse()).toVector();
     case ReferenceFrame::WorldAligned: {
       Vector6 x;
       x << logSO3(T.R * T0.R.transpose()), T.p - T0.p;
@@ -165,6 +163,5 @@ TEST_P(TreeKinematics, IntegrateAndDifferenceAreInverse) {
   checkConfiguration(m, q1, 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, TreeKinematics, ::testing::Range(0, 4), [](const auto& info) {
-  return treeModels()[info.param].name;
-});
+INSTANTIATE_TEST_SUITE_P(Models, TreeKinematics, ::testing::Range(0, 4),
+                         [](const auto& info) { return treeModels()[info.param].name; });

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "hybrid_models.hpp"
+#include "module_chains.hpp"
 #include "spindle/algorithms/aba.hpp"
 #include "spindle/algorithms/center_of_mass.hpp"
 #include "spindle/algorithms/crba.hpp"
@@ -23,8 +25,9 @@
 #include "spindle/algorithms/jacobian.hpp"
 #include "spindle/algorithms/kinematics.hpp"
 #include "spindle/algorithms/rnea.hpp"
-#include "hybrid_models.hpp"
 #include "spindle/hybrid/algorithms.hpp"
+#include "spindle/hybrid/constraint_embedding.hpp"
+#include "spindle/hybrid/implicit_dynamics.hpp"
 #include "test_models.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -331,6 +334,51 @@ TEST(NoAllocation, HybridAlgorithms) {
     expectNoAllocation(name, "actuationMassMatrix", [&] { actuationMassMatrix(hm, hd, y); });
     expectNoAllocation(name, "frameJacobianActuation",
                        [&] { frameJacobianActuation(hm, hd, frame, ReferenceFrame::WorldAligned, Jy); });
+  }
+}
+
+// The implicit-constraint workspace is built by the first call (expectNoAllocation's warm-up).
+TEST(NoAllocation, ImplicitForwardDynamics) {
+  for (const auto& [name, hm, scale] : test::hybridModels()) {
+    HybridData hd(hm);
+    std::mt19937 rng(9);
+    const VectorX y = test::randomY(hm, rng, scale);
+    const VectorX yd = test::randomVector(hm.m, rng);
+    const VectorX tau_u = test::randomVector(hm.p, rng), tau_y = test::randomVector(hm.m, rng);
+    ExternalForces f_ext(hm.tree.nbodies, Force(Vector3(0.1, 0.2, 0.3), Vector3(1.0, -2.0, 3.0)));
+    expectNoAllocation(name, "forwardDynamicsImplicit", [&] { forwardDynamicsImplicit(hm, hd, y, yd, tau_u, &f_ext); });
+    expectNoAllocation(name, "forwardDynamicsImplicitIndependent",
+                       [&] { forwardDynamicsImplicitIndependent(hm, hd, y, yd, tau_y); });
+    const VectorX q = hd.q, qd = hd.qd, tau = hd.tau;
+    expectNoAllocation(name, "forwardDynamicsImplicitTree", [&] { forwardDynamicsImplicitTree(hm, hd, q, qd, tau); });
+  }
+}
+
+TEST(NoAllocation, ConstraintEmbedding) {
+  std::mt19937 tree_rng(3);
+  const HybridModel generated = test::loadGenerated(test::randomModuleTree(tree_rng, 8, true), "alloc_module_tree");
+  std::vector<std::pair<std::string, const HybridModel*>> models{{"generated_module_tree", &generated}};
+  for (const auto& nh : test::hybridModels()) models.emplace_back(nh.name, &nh.model);
+  for (const auto& [name, model] : models) {
+    const HybridModel& hm = *model;
+    HybridData hd(hm);
+    std::mt19937 rng(8);
+    const VectorX y = test::randomY(hm, rng, 0.3);
+    const VectorX yd = test::randomVector(hm.m, rng);
+    const VectorX tau_u = test::randomVector(hm.p, rng), tau_y = test::randomVector(hm.m, rng);
+    VectorX out(hm.m);
+    ExternalForces f_ext(hm.tree.nbodies, Force(Vector3(0.1, 0.2, 0.3), Vector3(1.0, -2.0, 3.0)));
+    expectNoAllocation(name, "forwardDynamicsEmbedding",
+                       [&] { forwardDynamicsEmbedding(hm, hd, y, yd, tau_u, &f_ext); });
+    expectNoAllocation(name, "forwardDynamicsEmbeddingIndependent",
+                       [&] { forwardDynamicsEmbeddingIndependent(hm, hd, y, yd, tau_y); });
+    expectNoAllocation(name, "applyInverseIndependentMassMatrix",
+                       [&] { applyInverseIndependentMassMatrix(hm, hd, y, tau_y, out); });
+    bool square = true;
+    for (const SubmechanismPtr& mod : hm.modules) square = square && (mod->p() == 0 || mod->p() == mod->m());
+    if (square)
+      expectNoAllocation(name, "applyInverseActuationMassMatrix",
+                         [&] { applyInverseActuationMassMatrix(hm, hd, y, tau_y, out); });
   }
 }
 

@@ -17,6 +17,7 @@ spindle_test(test_cli
   test_cli_hybrid_dynamics.cpp
   test_cli_hybrid_csv.cpp
   test_cli_hybrid_errors.cpp
+  test_cli_fdyn_methods.cpp
 )
 target_link_libraries(test_cli PRIVATE spindle_cli_util)
 target_compile_definitions(test_cli PRIVATE SPINDLE_CLI_EXE="$<TARGET_FILE:spindle_cli>")

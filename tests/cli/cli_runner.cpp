@@ -53,8 +53,10 @@ CliResult runCli(const std::vector<std::string>& args) {
   while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
   const int ws = ::pclose(pipe);
   if (ws == -1) throw std::runtime_error("pclose failed for: " + cmd);
-  if (WIFEXITED(ws)) r.status = WEXITSTATUS(ws);
-  else if (WIFSIGNALED(ws)) r.status = -WTERMSIG(ws);
+  if (WIFEXITED(ws))
+    r.status = WEXITSTATUS(ws);
+  else if (WIFSIGNALED(ws))
+    r.status = -WTERMSIG(ws);
   r.err = readFile(err_path);
   std::remove(err_path.c_str());
   return r;

@@ -108,7 +108,9 @@ class Parser {
       if (i_ >= s_.size()) fail("unterminated escape");
       const char e = s_[i_++];
       switch (e) {
-        case '"': case '\\': case '/': out += e; break;
+        case '"':
+        case '\\':
+        case '/': out += e; break;
         case 'b': out += '\b'; break;
         case 'f': out += '\f'; break;
         case 'n': out += '\n'; break;
@@ -144,8 +146,10 @@ class Parser {
       if (i_ == from) fail("expected a digit");
     };
     if (i_ < s_.size() && s_[i_] == '-') ++i_;
-    if (i_ < s_.size() && s_[i_] == '0') ++i_;
-    else digits();
+    if (i_ < s_.size() && s_[i_] == '0')
+      ++i_;
+    else
+      digits();
     if (i_ < s_.size() && s_[i_] == '.') {
       ++i_;
       digits();

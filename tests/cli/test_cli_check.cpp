@@ -31,7 +31,8 @@ TEST(CliCheck, IndefiniteInertiaFailsNamingTheLink) {
   bool named = false;
   for (const std::string& line : out) {
     EXPECT_EQ(line.rfind(path + ": link '", 0), 0u) << line;
-    named = named || (line.find("LLAnkle_E11_Link") != std::string::npos && line.find("indefinite") != std::string::npos);
+    named =
+        named || (line.find("LLAnkle_E11_Link") != std::string::npos && line.find("indefinite") != std::string::npos);
   }
   EXPECT_TRUE(named) << r.out;
 }

@@ -37,8 +37,9 @@ TEST_P(CliDynamics, JsonEqualsLibrary) {
   const VectorX v = randomVector(m.nv, rng);
   const VectorX a = randomVector(m.nv, rng);
 
-  std::vector<std::string> args{"dynamics", GetParam().path, "--q", joinNumbers(toStd(q)), "--v",
-                                joinNumbers(toStd(v)), "--a", joinNumbers(toStd(a)), "--json"};
+  std::vector<std::string> args{"dynamics", GetParam().path,       "--q", joinNumbers(toStd(q)),
+                                "--v",      joinNumbers(toStd(v)), "--a", joinNumbers(toStd(a)),
+                                "--json"};
   if (GetParam().floating_base) args.push_back("--floating-base");
   const CliResult r = runCli(args);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -53,7 +54,8 @@ TEST_P(CliDynamics, JsonEqualsLibrary) {
   expectNear(out["gravity"].numbers(), generalizedGravity(m, data, q), "gravity");
   const MatrixX& M = crba(m, data, q);
   ASSERT_EQ(out["M"].array.size(), static_cast<std::size_t>(m.nv));
-  for (int i = 0; i < m.nv; ++i) expectNear(out["M"][static_cast<std::size_t>(i)].numbers(), M.row(i).transpose(), "M row");
+  for (int i = 0; i < m.nv; ++i)
+    expectNear(out["M"][static_cast<std::size_t>(i)].numbers(), M.row(i).transpose(), "M row");
 
   const std::vector<std::string> names = m.velocityNames();
   ASSERT_EQ(out["joints"].array.size(), names.size());
@@ -61,8 +63,7 @@ TEST_P(CliDynamics, JsonEqualsLibrary) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, CliDynamics,
-                         ::testing::Values(Case{kukaUrdf(), false}, Case{rh5LegUrdf(), false},
-                                           Case{kukaUrdf(), true}),
+                         ::testing::Values(Case{kukaUrdf(), false}, Case{rh5LegUrdf(), false}, Case{kukaUrdf(), true}),
                          [](const auto& info) {
                            return std::string(info.index == 0 ? "kuka" : info.index == 1 ? "rh5_leg" : "kuka_ff");
                          });

@@ -36,7 +36,8 @@ TEST(CliErrors, MalformedVector) {
 }
 
 TEST(CliErrors, WrongLength) {
-  expectError({"dynamics", kukaUrdf(), "--q", "1,2,3"}, {"--q: expected 7 values (model 'kuka_iiwa' has nq = 7), got 3"});
+  expectError({"dynamics", kukaUrdf(), "--q", "1,2,3"},
+              {"--q: expected 7 values (model 'kuka_iiwa' has nq = 7), got 3"});
   expectError({"dynamics", rh5LegUrdf(), "--q", "1,2,3"}, {"--q: expected 18 values (model 'RH5' has nq = 18), got 3"});
   expectError({"dynamics", kukaUrdf(), "--q", kQ7, "--a", "1"}, {"--a", "nv = 7", "got 1"});
   expectError({"dynamics", kukaUrdf(), "--floating-base", "--q", kQ7}, {"--q", "nq = 14", "got 7"});

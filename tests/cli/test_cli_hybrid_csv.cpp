@@ -9,8 +9,8 @@
 
 #include "cli_hybrid_models.hpp"
 #include "cli_runner.hpp"
-#include "test_models.hpp"
 #include "mini_json.hpp"
+#include "test_models.hpp"
 
 namespace spindle::test {
 namespace {
@@ -57,14 +57,16 @@ TEST(CliHybridCsv, ThreeRowsEqualThreeSingleCalls) {
   for (int row = 0; row < 3; ++row) {
     const std::vector<std::string> cells = split(out[static_cast<std::size_t>(row) + 1]);
     ASSERT_EQ(cells.size(), names.size());
-    const JsonValue single = parseJson(runCli(hybridArgs("idyn", f, {"--y", joinNumbers({states[row].first.data(), states[row].first.data() + 6}),
-                                                                      "--yd", joinNumbers({states[row].second.data(), states[row].second.data() + 6}),
-                                                                      "--json"}))
-                                           .out);
+    const JsonValue single = parseJson(
+        runCli(hybridArgs("idyn", f,
+                          {"--y", joinNumbers({states[row].first.data(), states[row].first.data() + 6}), "--yd",
+                           joinNumbers({states[row].second.data(), states[row].second.data() + 6}), "--json"}))
+            .out);
     std::size_t c = 0;
     for (const char* key : {"tau_u", "tau_y", "tau"})
       for (const double expected : single[key].numbers()) {
-        EXPECT_NEAR(std::stod(cells[c]), expected, 1e-12 * std::max(1.0, std::abs(expected))) << names[c] << " row " << row;
+        EXPECT_NEAR(std::stod(cells[c]), expected, 1e-12 * std::max(1.0, std::abs(expected)))
+            << names[c] << " row " << row;
         ++c;
       }
     EXPECT_EQ(c, cells.size());
@@ -82,8 +84,8 @@ TEST(CliHybridCsv, FdynReadsActuatorForceColumns) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto out = lines(r.out);
   ASSERT_EQ(out.size(), 2u) << r.out;
-  const JsonValue single = parseJson(
-      runCli(hybridArgs("fdyn", f, {"--y", "0,0,0,0.3,0,0", "--tau", "1,2,3,4,5,6", "--json"})).out);
+  const JsonValue single =
+      parseJson(runCli(hybridArgs("fdyn", f, {"--y", "0,0,0,0.3,0,0", "--tau", "1,2,3,4,5,6", "--json"})).out);
   const std::vector<std::string> cells = split(out[1]);
   ASSERT_EQ(split(out[0])[0], "ydd_" + hm.y_names[0]);
   for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(std::stod(cells[k]), single["ydd"].numbers()[k]) << k;
@@ -105,9 +107,11 @@ TEST(CliHybridCsv, ErrorsNameTheFileRowAndColumn) {
   expectCsvError(hybridArgs("idyn", f, {"--csv", bad_number}),
                  {"spindle_cli_bad_number.csv", "row 2 (line 3)", "column 4 'y_LLKnee'", "'zero' is not a number"});
   const std::string short_row = writeFile("spindle_cli_short_row.csv", header + "0,0,0,0,0\n");
-  expectCsvError(hybridArgs("idyn", f, {"--csv", short_row}), {"spindle_cli_short_row.csv", "row 1", "5 cells", "6 columns"});
+  expectCsvError(hybridArgs("idyn", f, {"--csv", short_row}),
+                 {"spindle_cli_short_row.csv", "row 1", "5 cells", "6 columns"});
   const std::string missing = writeFile("spindle_cli_missing_column.csv", "y_LLHip1,y_LLHip2\n0,0\n");
-  expectCsvError(hybridArgs("idyn", f, {"--csv", missing}), {"spindle_cli_missing_column.csv", "'y_LLHip3' is missing"});
+  expectCsvError(hybridArgs("idyn", f, {"--csv", missing}),
+                 {"spindle_cli_missing_column.csv", "'y_LLHip3' is missing"});
   const std::string unknown = writeFile("spindle_cli_unknown_column.csv", "y_LLHip1,y_Knee\n0,0\n");
   expectCsvError(hybridArgs("idyn", f, {"--csv", unknown}), {"column 2 'y_Knee'", "not an input"});
   expectCsvError(hybridArgs("idyn", f, {"--csv", bad_number, "--y", "0,0,0,0,0,0"}), {"--csv"});
@@ -124,7 +128,8 @@ TEST(CliHybridCsv, NumericalFailureNamesTheRowAndModule) {
   }
   ASSERT_EQ(hm.y_names[3], "LLKnee");
   const std::string path = writeFile("spindle_cli_far_knee.csv", csv + "\n" + ok + "\n" + far + "\n");
-  expectCsvError(hybridArgs("idyn", f, {"--csv", path}), {"spindle_cli_far_knee.csv", "row 2 (line 3)", "left_knee_joint"});
+  expectCsvError(hybridArgs("idyn", f, {"--csv", path}),
+                 {"spindle_cli_far_knee.csv", "row 2 (line 3)", "left_knee_joint"});
 }
 
 }  // namespace

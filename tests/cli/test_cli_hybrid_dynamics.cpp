@@ -14,7 +14,9 @@ namespace spindle::test {
 namespace {
 
 std::vector<double> toStd(const VectorX& x) { return {x.data(), x.data() + x.size()}; }
-VectorX toEigen(const std::vector<double>& x) { return Eigen::Map<const VectorX>(x.data(), static_cast<Eigen::Index>(x.size())); }
+VectorX toEigen(const std::vector<double>& x) {
+  return Eigen::Map<const VectorX>(x.data(), static_cast<Eigen::Index>(x.size()));
+}
 
 void expectNear(const std::vector<double>& actual, const VectorX& expected, double tol, const char* what) {
   ASSERT_EQ(actual.size(), static_cast<std::size_t>(expected.size())) << what;
@@ -46,8 +48,9 @@ TEST(CliHybridIdyn, JsonEqualsTheLibrary) {
   const HybridFiles f = rh5NumericalLeg();
   const HybridModel hm = f.load();
   const State s = rh5State();
-  const JsonValue out = runJson(hybridArgs("idyn", f, {"--y", joinNumbers(toStd(s.y)), "--yd", joinNumbers(toStd(s.yd)),
-                                                       "--ydd", joinNumbers(toStd(s.ydd)), "--json"}));
+  const JsonValue out = runJson(hybridArgs("idyn", f,
+                                           {"--y", joinNumbers(toStd(s.y)), "--yd", joinNumbers(toStd(s.yd)), "--ydd",
+                                            joinNumbers(toStd(s.ydd)), "--json"}));
   HybridData hd(hm);
   inverseDynamics(hm, hd, s.y, s.yd, s.ydd);
   expectNear(out["tau_u"].numbers(), hd.tau_u, 1e-12, "tau_u");
@@ -63,11 +66,12 @@ TEST(CliHybridFdyn, InvertsIdynWithActuatorAndIndependentForces) {
   const std::string y = joinNumbers(toStd(s.y)), yd = joinNumbers(toStd(s.yd));
   const JsonValue id =
       runJson(hybridArgs("idyn", f, {"--y", y, "--yd", yd, "--ydd", joinNumbers(toStd(s.ydd)), "--json"}));
-  const JsonValue fd = runJson(
-      hybridArgs("fdyn", f, {"--y", y, "--yd", yd, "--tau", joinNumbers(id["tau_u"].numbers()), "--json"}));
+  const JsonValue fd =
+      runJson(hybridArgs("fdyn", f, {"--y", y, "--yd", yd, "--tau", joinNumbers(id["tau_u"].numbers()), "--json"}));
   expectNear(fd["ydd"].numbers(), s.ydd, 1e-9, "ydd from tau_u");
   const JsonValue fdy = runJson(hybridArgs(
-      "fdyn", f, {"--y", y, "--yd", yd, "--tau-y", joinNumbers(id["tau_y"].numbers()), "--method", "direct", "--json"}));
+      "fdyn", f,
+      {"--y", y, "--yd", yd, "--tau-y", joinNumbers(id["tau_y"].numbers()), "--method", "direct", "--json"}));
   expectNear(fdy["ydd"].numbers(), s.ydd, 1e-9, "ydd from tau_y");
   EXPECT_EQ(fd["qdd"].array.size(), 18u);
 }
@@ -76,17 +80,19 @@ TEST(CliHybridState, FromActuatorsInvertsFromIndependentJoints) {
   const HybridFiles f = rh5NumericalLeg();
   const HybridModel hm = f.load();
   const State s = rh5State();
-  const JsonValue fwd = runJson(hybridArgs("state", f, {"--y", joinNumbers(toStd(s.y)), "--yd", joinNumbers(toStd(s.yd)),
-                                                        "--ydd", joinNumbers(toStd(s.ydd)), "--json"}));
+  const JsonValue fwd = runJson(hybridArgs("state", f,
+                                           {"--y", joinNumbers(toStd(s.y)), "--yd", joinNumbers(toStd(s.yd)), "--ydd",
+                                            joinNumbers(toStd(s.ydd)), "--json"}));
   HybridData hd(hm);
   systemState(hm, hd, s.y, s.yd, s.ydd);
   expectNear(fwd["q"].numbers(), hd.q, 1e-12, "q");
   expectNear(fwd["qd"].numbers(), hd.qd, 1e-12, "qd");
   expectNear(fwd["qdd"].numbers(), hd.qdd, 1e-12, "qdd");
   expectNear(fwd["u"].numbers(), hd.u, 1e-12, "u");
-  const JsonValue back = runJson(hybridArgs("state", f, {"--u", joinNumbers(fwd["u"].numbers()), "--ud",
-                                                         joinNumbers(fwd["ud"].numbers()), "--udd",
-                                                         joinNumbers(fwd["udd"].numbers()), "--json"}));
+  const JsonValue back =
+      runJson(hybridArgs("state", f,
+                         {"--u", joinNumbers(fwd["u"].numbers()), "--ud", joinNumbers(fwd["ud"].numbers()), "--udd",
+                          joinNumbers(fwd["udd"].numbers()), "--json"}));
   expectNear(back["y"].numbers(), s.y, 1e-9, "y");
   expectNear(back["yd"].numbers(), s.yd, 1e-9, "yd");
   expectNear(back["ydd"].numbers(), s.ydd, 1e-9, "ydd");
@@ -111,7 +117,8 @@ TEST(CliHybridIdyn, FreeFlyerTakesSevenPositions) {
   y.segment(3, 4) << 0.0, 0.0, std::sin(0.2), std::cos(0.2);  // qx qy qz qw: a turn about z
   std::mt19937 rng(3);
   const VectorX yd = 0.3 * randomVector(hm.m, rng);
-  const JsonValue out = runJson(hybridArgs("idyn", f, {"--y", joinNumbers(toStd(y)), "--yd", joinNumbers(toStd(yd)), "--json"}));
+  const JsonValue out =
+      runJson(hybridArgs("idyn", f, {"--y", joinNumbers(toStd(y)), "--yd", joinNumbers(toStd(yd)), "--json"}));
   HybridData hd(hm);
   inverseDynamics(hm, hd, y, yd, VectorX::Zero(hm.m));
   expectNear(out["tau_y"].numbers(), hd.tau_y, 1e-12, "tau_y");

@@ -71,7 +71,7 @@ TEST(CliHybridErrors, InputsThatDoNotGoTogether) {
 
 TEST(CliHybridErrors, UnknownForwardDynamicsMethod) {
   expectError(hybridArgs("fdyn", rh5NumericalLeg(), {"--y", kY6, "--tau", kY6, "--method", "aba"}),
-              {"method 'aba' is not available (available: direct)"});
+              {"method 'aba' is not available (available: auto, direct, embedding, implicit)"});
 }
 
 TEST(CliHybridErrors, ModelFormsThatDoNotFit) {

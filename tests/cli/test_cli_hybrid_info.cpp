@@ -7,8 +7,8 @@
 #include "cli_hybrid_models.hpp"
 #include "cli_models.hpp"
 #include "cli_runner.hpp"
-#include "test_models.hpp"
 #include "mini_json.hpp"
+#include "test_models.hpp"
 
 namespace spindle::test {
 namespace {
@@ -59,8 +59,8 @@ TEST(CliHybridInfo, TextIsTheModuleTableWithTotals) {
   const CliResult r = runCli(hybridArgs("info", rh5NumericalLeg()));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("n = 18, m = 6, p = 6, loops = 4"), std::string::npos) << r.out;
-  for (const char* s : {"left_hip01_joint", "two_revolute_joints", "left_knee_joint", "lambda_mechanism",
-                        "rh5_ankle", "NUMERICAL", "total", "LLAnkle_Act2", "warnings:"})
+  for (const char* s : {"left_hip01_joint", "two_revolute_joints", "left_knee_joint", "lambda_mechanism", "rh5_ankle",
+                        "NUMERICAL", "total", "LLAnkle_Act2", "warnings:"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }
 
@@ -111,7 +111,8 @@ TEST(CliHybridCheck, ImplausibleTreeInertiasFailNamingTheUrdf) {
   EXPECT_EQ(out.size(), f.load().warnings.size()) << r.out;
   bool named = false;
   for (const std::string& line : out)
-    named = named || (line.rfind(f.urdf + ": link 'LLAnkle_E11_Link'", 0) == 0 && line.find("indefinite") != std::string::npos);
+    named = named ||
+            (line.rfind(f.urdf + ": link 'LLAnkle_E11_Link'", 0) == 0 && line.find("indefinite") != std::string::npos);
   EXPECT_TRUE(named) << r.out;
 }
 

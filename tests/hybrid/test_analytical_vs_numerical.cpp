@@ -33,7 +33,7 @@ void compare(const HybridModel& an, const HybridModel& nu) {
     inverseDynamics(an, da, y, yd, ydd);
     inverseDynamics(nu, dn, y, yd, ydd);
     EXPECT_LT((da.q - dn.q).cwiseAbs().maxCoeff(), 1e-10) << "trial " << trial;
-    EXPECT_LT((da.qd - dn.qd).cwiseAbs().maxCoeff(), 1e-10);  // G ẏ
+    EXPECT_LT((da.qd - dn.qd).cwiseAbs().maxCoeff(), 1e-10);   // G ẏ
     EXPECT_LT((da.qdd - dn.qdd).cwiseAbs().maxCoeff(), 1e-9);  // G ÿ + g
     for (int i = 0; i < an.moduleCount(); ++i) {
       EXPECT_LT((da.modules[i].G - dn.modules[i].G).cwiseAbs().maxCoeff(), 1e-10) << "module " << i;
@@ -44,4 +44,6 @@ void compare(const HybridModel& an, const HybridModel& nu) {
 }
 
 TEST(AnalyticalVsNumerical, RH5Leg) { compare(byName("rh5_leg_dfki_analytical"), byName("rh5_leg_tree_numerical")); }
-TEST(AnalyticalVsNumerical, RH5LegsWithFreeFlyer) { compare(byName("rh5_legs_analytical"), byName("rh5_legs_numerical")); }
+TEST(AnalyticalVsNumerical, RH5LegsWithFreeFlyer) {
+  compare(byName("rh5_legs_analytical"), byName("rh5_legs_numerical"));
+}

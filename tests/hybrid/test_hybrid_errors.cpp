@@ -50,7 +50,8 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 ::testing::AssertionResult names(const Error& e, const std::string& file, const std::string& element,
                                  const std::string& reason) {
   const std::string what = e.what();
-  if (!contains(e.file(), file)) return ::testing::AssertionFailure() << "file '" << e.file() << "' lacks '" << file << "': " << what;
+  if (!contains(e.file(), file))
+    return ::testing::AssertionFailure() << "file '" << e.file() << "' lacks '" << file << "': " << what;
   if (!contains(e.element(), element))
     return ::testing::AssertionFailure() << "element '" << e.element() << "' lacks '" << element << "': " << what;
   if (!contains(e.reason(), reason))
@@ -268,7 +269,8 @@ TEST(HybridErrors, ActuatorLengthWithoutAssembly) {
         ADD_FAILURE() << hm->submechanism_file << ": u = " << bad << ": no error";
       } catch (const NumericalError& e) {
         EXPECT_TRUE(names(e, hm->submechanism_file, "module 'lambda'", "")) << e.what();
-        EXPECT_TRUE(contains(e.reason(), "did not converge") || contains(e.reason(), "outside the workspace")) << e.what();
+        EXPECT_TRUE(contains(e.reason(), "did not converge") || contains(e.reason(), "outside the workspace"))
+            << e.what();
       }
       // Still usable: the forward map from a valid u gives what it gives on fresh data.
       u[1] = -0.03;
@@ -288,7 +290,8 @@ TEST(HybridErrors, NonFiniteIndependentCoordinate) {
   for (const HybridModel* hm : {&numericalModel(), &analyticalModel()}) {
     HybridData hd(*hm);
     const VectorX zero = VectorX::Zero(hm->m);
-    EXPECT_THROW(systemState(*hm, hd, yWith(*hm, 0.0, std::numeric_limits<double>::quiet_NaN()), zero, zero), NumericalError);
+    EXPECT_THROW(systemState(*hm, hd, yWith(*hm, 0.0, std::numeric_limits<double>::quiet_NaN()), zero, zero),
+                 NumericalError);
     expectSameAsFresh(*hm, hd, yWith(*hm, 0.1, 0.2));
   }
 }

@@ -49,8 +49,9 @@ namespace {
 const std::string kLegUrdf = "dfki-hyrodyn/robot/leg/urdf/leg.urdf";
 
 // Listing 18.2, without the state line's leading 0 that has no joint (n = 18).
-const char* const kPrintedState[18] = {"0", "0", "0.1", "0.120279", "-0.00973191", "0.2", "-0.0393719", "0.0129114", "0",
-                                       "0", "0", "0", "0", "0",   "0",        "0",           "0",   "0"};
+const char* const kPrintedState[18] = {"0",          "0",         "0.1", "0.120279", "-0.00973191", "0.2",
+                                       "-0.0393719", "0.0129114", "0",   "0",        "0",           "0",
+                                       "0",          "0",         "0",   "0",        "0",           "0"};
 const char* const kPrintedForces[6] = {"-1.2033", "-0.0178554", "-49.4034", "36.2226", "-1.48666", "-1.48665"};
 
 double printed(const char* s) { return std::stod(s); }
@@ -123,7 +124,8 @@ struct Pivots {
   Vector3 O, B, P, axis;  // crank pivot, cylinder pivot, crank point (piston origin), crank axis
 };
 
-Pivots pivotsOf(const std::string& urdf, const std::string& crank, const std::string& cylinder, const std::string& piston) {
+Pivots pivotsOf(const std::string& urdf, const std::string& crank, const std::string& cylinder,
+                const std::string& piston) {
   const Model m = loadUrdf(urdf);
   Data d(m);
   forwardKinematics(m, d, m.neutral());
@@ -144,13 +146,16 @@ TEST(Listing18_2, SpanningTreeStateWithModuleParameters) {
   ASSERT_EQ(hm.n(), 18);  // Table 18.1; the printed line has 19 numbers
   ASSERT_EQ(hm.m, 6);
   const Outcome r = listing(hm);
-  for (int k = 0; k < 18; ++k) EXPECT_TRUE(reproduces(r.q[k], kPrintedState[k])) << "q[" << k << "] " << hm.tree.velocityNames()[k];
+  for (int k = 0; k < 18; ++k)
+    EXPECT_TRUE(reproduces(r.q[k], kPrintedState[k])) << "q[" << k << "] " << hm.tree.velocityNames()[k];
 }
 
 TEST(Listing18_2, ModuleParameterFilesHoldTheClaimedDistances) {
   // LLHip3_module_distances.urdf carries exactly the pivot distances of arc-opt's LLHip3.urdf.
-  const Pivots pub = pivotsOf(modelPath("arc-opt-wbc/models/rh5/hyrodyn/LLHip3.urdf"), "LLHip3", "LLHip3_B11", "LLHip3_Act1");
-  const Pivots gen = pivotsOf(dataPath("hybrid/listing_18_2/LLHip3_module_distances.urdf"), "LLHip3", "LLHip3_B11", "LLHip3_Act1");
+  const Pivots pub =
+      pivotsOf(modelPath("arc-opt-wbc/models/rh5/hyrodyn/LLHip3.urdf"), "LLHip3", "LLHip3_B11", "LLHip3_Act1");
+  const Pivots gen =
+      pivotsOf(dataPath("hybrid/listing_18_2/LLHip3_module_distances.urdf"), "LLHip3", "LLHip3_B11", "LLHip3_Act1");
   EXPECT_LT((distances(pub, false) - distances(gen, false)).cwiseAbs().maxCoeff(), 1e-12);
   // The published file is not a planar lambda as written: its crank axis is 15° off the cylinder's.
   const Model m = loadUrdf(modelPath("arc-opt-wbc/models/rh5/hyrodyn/LLHip3.urdf"));
@@ -160,7 +165,8 @@ TEST(Listing18_2, ModuleParameterFilesHoldTheClaimedDistances) {
   const Vector3 cyl_axis = d.oMi[b].R * m.axis[b];
   EXPECT_NEAR(std::acos(std::abs(cyl_axis.dot(pub.axis))), 0.2618, 1e-3);
   // LLKnee_design.urdf: 340.82 / 85.00 / 273.41 mm.
-  const Pivots knee = pivotsOf(dataPath("hybrid/listing_18_2/LLKnee_design.urdf"), "LLKnee", "LLKnee_B11", "LLKnee_Act1");
+  const Pivots knee =
+      pivotsOf(dataPath("hybrid/listing_18_2/LLKnee_design.urdf"), "LLKnee", "LLKnee_B11", "LLKnee_Act1");
   EXPECT_LT((distances(knee, false) - Eigen::Vector3d(0.34082, 0.085, 0.27341)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
@@ -191,7 +197,8 @@ TEST(Listing18_2, KneeStateNeedsTheDesignDimensions) {
   // HyRoDyn's rrPr takes the pivot distances in space. On arc-opt's LLKnee.urdf (= leg.urdf's knee)
   // that gives a third knee state; neither it nor the in-plane one is the printed one. The design
   // dimensions 340.82 / 85.00 / 273.41 mm give it exactly.
-  const Pivots knee = pivotsOf(modelPath("arc-opt-wbc/models/rh5/hyrodyn/LLKnee.urdf"), "LLKnee", "LLKnee_B11", "LLKnee_Act1");
+  const Pivots knee =
+      pivotsOf(modelPath("arc-opt-wbc/models/rh5/hyrodyn/LLKnee.urdf"), "LLKnee", "LLKnee_B11", "LLKnee_Act1");
   const Eigen::Vector3d space = distances(knee, false), plane = distances(knee, true);
   EXPECT_NEAR(space[0] - plane[0], 3.3e-6, 1e-7);  // the 1.5 mm out-of-plane offset of the pivot
   const Eigen::Vector2d in_space = planarLambda(space[0], space[1], space[2], 1.0, 0.2);
@@ -209,9 +216,8 @@ TEST(Listing18_2, KneeStateNeedsTheDesignDimensions) {
   EXPECT_TRUE(reproduces(design[1], kPrintedState[7]));
   // Hip3: the distances of arc-opt's LLHip3.urdf give the printed state; its round design values
   // (114.02 / 364.97 / 297.40 mm, also in HyRoDyn's comments) do not.
-  const Eigen::Vector3d hip = distances(pivotsOf(modelPath("arc-opt-wbc/models/rh5/hyrodyn/LLHip3.urdf"), "LLHip3",
-                                                 "LLHip3_B11", "LLHip3_Act1"),
-                                        false);
+  const Eigen::Vector3d hip = distances(
+      pivotsOf(modelPath("arc-opt-wbc/models/rh5/hyrodyn/LLHip3.urdf"), "LLHip3", "LLHip3_B11", "LLHip3_Act1"), false);
   const Eigen::Vector2d hip_module = planarLambda(hip[0], hip[1], hip[2], -1.0, 0.1);
   EXPECT_TRUE(reproduces(hip_module[0], kPrintedState[3]));
   EXPECT_TRUE(reproduces(hip_module[1], kPrintedState[4]));
@@ -269,7 +275,7 @@ TEST(Listing18_2, Hip3AndKneeForcesAreNotAClosureEffect) {
   EXPECT_LT(std::abs(tree.tau_u[3] - mod.tau_u[3]), 5e-3);
   for (const Outcome* r : {&tree, &mod}) {
     EXPECT_GT(r->tau_u[2] - printed(kPrintedForces[2]), 1.37);  // printed 2.9 % larger in magnitude
-    EXPECT_GT(r->tau_u[3] - printed(kPrintedForces[3]), 1.79);   // printed 4.7 % smaller
+    EXPECT_GT(r->tau_u[3] - printed(kPrintedForces[3]), 1.79);  // printed 4.7 % smaller
   }
 }
 

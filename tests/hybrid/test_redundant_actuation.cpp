@@ -9,7 +9,8 @@ using namespace spindle;
 using namespace spindle::test;
 
 TEST(RedundantActuation, MinimumNormActuatorForces) {
-  const HybridModel hm = loadHybridModel(dataPath("hybrid/lambda_on_yaw.urdf"), dataPath("hybrid/lambda_redundant.yml"));
+  const HybridModel hm =
+      loadHybridModel(dataPath("hybrid/lambda_on_yaw.urdf"), dataPath("hybrid/lambda_redundant.yml"));
   ASSERT_EQ(hm.m, 2);
   ASSERT_EQ(hm.p, 3);
   HybridData hd(hm);

@@ -22,10 +22,10 @@ using namespace spindle;
 enum class Kind { Parse, Model };
 
 struct BrokenCase {
-  const char* file;                   ///< under tests/data/urdf/
-  Kind kind;                          ///< exact class of the exception
-  std::vector<std::string> element;   ///< substrings of Error::element()
-  std::vector<std::string> message;   ///< further substrings of what()
+  const char* file;                  ///< under tests/data/urdf/
+  Kind kind;                         ///< exact class of the exception
+  std::vector<std::string> element;  ///< substrings of Error::element()
+  std::vector<std::string> message;  ///< further substrings of what()
 };
 
 std::ostream& operator<<(std::ostream& os, const BrokenCase& c) { return os << c.file; }
@@ -136,8 +136,7 @@ std::string robotWith(const std::string& arm_link, const std::string& joint) {
 }
 std::string armLink() { return std::string("<link name=\"arm\">") + kInertial + "</link>"; }
 std::string revolute(const std::string& inner) {
-  return "<joint name=\"shoulder\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/>" + inner +
-         "</joint>";
+  return "<joint name=\"shoulder\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/>" + inner + "</joint>";
 }
 const char* kLimit = "<limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"1\"/>";
 
@@ -153,84 +152,133 @@ std::ostream& operator<<(std::ostream& os, const InlineCase& c) { return os << c
 
 const std::vector<InlineCase>& inlineCases() {
   static const std::vector<InlineCase> cases = {
-      {"revolute_without_limit", robotWith(armLink(), revolute("<axis xyz=\"0 0 1\"/>")), Kind::Parse,
-       {"joint 'shoulder'"}, {"limit"}},
-      {"limit_without_effort", robotWith(armLink(), revolute("<limit lower=\"0\" upper=\"1\" velocity=\"1\"/>")),
-       Kind::Parse, {"joint 'shoulder'"}, {"effort"}},
-      {"axis_with_two_numbers", robotWith(armLink(), revolute(std::string("<axis xyz=\"0 1\"/>") + kLimit)),
-       Kind::Parse, {"joint 'shoulder'", "axis"}, {"3 numbers"}},
+      {"revolute_without_limit",
+       robotWith(armLink(), revolute("<axis xyz=\"0 0 1\"/>")),
+       Kind::Parse,
+       {"joint 'shoulder'"},
+       {"limit"}},
+      {"limit_without_effort",
+       robotWith(armLink(), revolute("<limit lower=\"0\" upper=\"1\" velocity=\"1\"/>")),
+       Kind::Parse,
+       {"joint 'shoulder'"},
+       {"effort"}},
+      {"axis_with_two_numbers",
+       robotWith(armLink(), revolute(std::string("<axis xyz=\"0 1\"/>") + kLimit)),
+       Kind::Parse,
+       {"joint 'shoulder'", "axis"},
+       {"3 numbers"}},
       {"origin_with_four_numbers",
-       robotWith(armLink(), revolute(std::string("<origin xyz=\"0 0 1\" rpy=\"0 0 0 1\"/>") + kLimit)), Kind::Parse,
-       {"joint 'shoulder'", "origin", "rpy"}, {"3 numbers"}},
+       robotWith(armLink(), revolute(std::string("<origin xyz=\"0 0 1\" rpy=\"0 0 0 1\"/>") + kLimit)),
+       Kind::Parse,
+       {"joint 'shoulder'", "origin", "rpy"},
+       {"3 numbers"}},
       {"mass_without_value",
        robotWith("<link name=\"arm\"><inertial><mass/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" "
                  "izz=\"1\"/></inertial></link>",
                  revolute(kLimit)),
-       Kind::Parse, {"link 'arm'"}, {"mass"}},
+       Kind::Parse,
+       {"link 'arm'"},
+       {"mass"}},
       {"inertia_without_izz",
        robotWith("<link name=\"arm\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" "
                  "iyz=\"0\"/></inertial></link>",
                  revolute(kLimit)),
-       Kind::Parse, {"link 'arm'"}, {"izz"}},
+       Kind::Parse,
+       {"link 'arm'"},
+       {"izz"}},
       // urdfdom drops such an inertial silently (mass and inertia zero) unless the loader objects.
       {"inertial_without_mass",
        robotWith("<link name=\"arm\"><inertial><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" "
                  "izz=\"1\"/></inertial></link>",
                  revolute(kLimit)),
-       Kind::Parse, {"link 'arm'"}, {"<mass"}},
+       Kind::Parse,
+       {"link 'arm'"},
+       {"<mass"}},
       {"inertial_without_inertia",
        robotWith("<link name=\"arm\"><inertial><mass value=\"2\"/></inertial></link>", revolute(kLimit)),
-       Kind::Parse, {"link 'arm'"}, {"<inertia>"}},
+       Kind::Parse,
+       {"link 'arm'"},
+       {"<inertia>"}},
       {"mass_value_empty",
        robotWith("<link name=\"arm\"><inertial><mass value=\"\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" "
                  "iyz=\"0\" izz=\"1\"/></inertial></link>",
                  revolute(kLimit)),
-       Kind::Parse, {"link 'arm'", "mass"}, {"1 number, found 0"}},
+       Kind::Parse,
+       {"link 'arm'", "mass"},
+       {"1 number, found 0"}},
       {"inertial_origin_with_two_numbers",
        robotWith("<link name=\"arm\"><inertial><origin xyz=\"0 0.1\"/><mass value=\"2\"/><inertia ixx=\"1\" "
                  "ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>",
                  revolute(kLimit)),
-       Kind::Parse, {"link 'arm'", "origin", "xyz"}, {"3 numbers, found 2"}},
+       Kind::Parse,
+       {"link 'arm'", "origin", "xyz"},
+       {"3 numbers, found 2"}},
       {"damping_with_two_numbers",
-       robotWith(armLink(), revolute(std::string(kLimit) + "<dynamics damping=\"1 2\"/>")), Kind::Parse,
-       {"joint 'shoulder'", "dynamics", "damping"}, {"1 number, found 2"}},
+       robotWith(armLink(), revolute(std::string(kLimit) + "<dynamics damping=\"1 2\"/>")),
+       Kind::Parse,
+       {"joint 'shoulder'", "dynamics", "damping"},
+       {"1 number, found 2"}},
       {"continuous_limit_without_velocity",
-       robotWith(armLink(), "<joint name=\"wheel\" type=\"continuous\"><parent link=\"base\"/><child link=\"arm\"/>"
-                            "<limit effort=\"1\"/></joint>"),
-       Kind::Parse, {"joint 'wheel'"}, {"velocity"}},
-      {"mimic_without_joint", robotWith(armLink(), revolute(std::string(kLimit) + "<mimic multiplier=\"2\"/>")),
-       Kind::Parse, {"joint 'shoulder'"}, {"<mimic>"}},
-      {"mimic_of_itself", robotWith(armLink(), revolute(std::string(kLimit) + "<mimic joint=\"shoulder\"/>")),
-       Kind::Parse, {"joint 'shoulder'"}, {"itself"}},
+       robotWith(armLink(),
+                 "<joint name=\"wheel\" type=\"continuous\"><parent link=\"base\"/><child link=\"arm\"/>"
+                 "<limit effort=\"1\"/></joint>"),
+       Kind::Parse,
+       {"joint 'wheel'"},
+       {"velocity"}},
+      {"mimic_without_joint",
+       robotWith(armLink(), revolute(std::string(kLimit) + "<mimic multiplier=\"2\"/>")),
+       Kind::Parse,
+       {"joint 'shoulder'"},
+       {"<mimic>"}},
+      {"mimic_of_itself",
+       robotWith(armLink(), revolute(std::string(kLimit) + "<mimic joint=\"shoulder\"/>")),
+       Kind::Parse,
+       {"joint 'shoulder'"},
+       {"itself"}},
       {"joint_without_name",
        robotWith(armLink(), "<joint type=\"fixed\"><parent link=\"base\"/><child link=\"arm\"/></joint>"),
-       Kind::Parse, {"<joint>", "line"}, {"no name"}},
+       Kind::Parse,
+       {"<joint>", "line"},
+       {"no name"}},
       {"link_without_name", robotWith("<link/>", ""), Kind::Parse, {"<link>", "line"}, {"no name"}},
       {"joint_without_child",
-       robotWith(armLink(), "<joint name=\"shoulder\" type=\"fixed\"><parent link=\"base\"/></joint>"), Kind::Parse,
-       {"joint 'shoulder'"}, {"<child"}},
+       robotWith(armLink(), "<joint name=\"shoulder\" type=\"fixed\"><parent link=\"base\"/></joint>"),
+       Kind::Parse,
+       {"joint 'shoulder'"},
+       {"<child"}},
       {"joint_onto_itself",
        robotWith(armLink(), "<joint name=\"loop\" type=\"fixed\"><parent link=\"arm\"/><child link=\"arm\"/></joint>"),
-       Kind::Parse, {"joint 'loop'"}, {"itself"}},
+       Kind::Parse,
+       {"joint 'loop'"},
+       {"itself"}},
       {"no_links", "<robot name=\"empty\"></robot>", Kind::Parse, {"<robot>"}, {"no <link>"}},
       {"not_xml", "this is not a URDF", Kind::Parse, {}, {"XML"}},
       {"inf_in_mass",
        robotWith("<link name=\"arm\"><inertial><mass value=\"-inf\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" "
                  "iyz=\"0\" izz=\"1\"/></inertial></link>",
                  revolute(kLimit)),
-       Kind::Parse, {"link 'arm'"}, {"'-inf'"}},
-      {"nan_in_axis", robotWith(armLink(), revolute(std::string("<axis xyz=\"0 nan 1\"/>") + kLimit)), Kind::Parse,
-       {"joint 'shoulder'", "axis"}, {"'nan'"}},
+       Kind::Parse,
+       {"link 'arm'"},
+       {"'-inf'"}},
+      {"nan_in_axis",
+       robotWith(armLink(), revolute(std::string("<axis xyz=\"0 nan 1\"/>") + kLimit)),
+       Kind::Parse,
+       {"joint 'shoulder'", "axis"},
+       {"'nan'"}},
       {"nan_in_mimic_multiplier",
        std::string(kHeader) + armLink() + "<link name=\"hand\">" + kInertial + "</link>" + revolute(kLimit) +
            "<joint name=\"wrist\" type=\"revolute\"><parent link=\"arm\"/><child link=\"hand\"/>" + kLimit +
            "<mimic joint=\"shoulder\" multiplier=\"nan\"/></joint></robot>",
-       Kind::Parse, {"joint 'wrist'", "mimic"}, {"'nan'"}},
+       Kind::Parse,
+       {"joint 'wrist'", "mimic"},
+       {"'nan'"}},
       {"planar_below_fixed",
        std::string(kHeader) + armLink() + "<link name=\"hand\">" + kInertial + "</link>" +
            "<joint name=\"weld\" type=\"fixed\"><parent link=\"base\"/><child link=\"arm\"/></joint>" +
            "<joint name=\"slide\" type=\"planar\"><parent link=\"arm\"/><child link=\"hand\"/></joint></robot>",
-       Kind::Model, {"joint 'slide'"}, {"planar"}},
+       Kind::Model,
+       {"joint 'slide'"},
+       {"planar"}},
   };
   return cases;
 }

@@ -89,23 +89,20 @@ TEST_P(PublicSubmechanismFile, ParsesConsistently) {
 
 INSTANTIATE_TEST_SUITE_P(
     Models, PublicSubmechanismFile,
-    ::testing::Values(PublicFile{"arc-opt-wbc/models/kuka/hyrodyn/kuka_iiwa.yml", 1},
-                      PublicFile{"arc-opt-wbc/models/kuka/hyrodyn/kuka_iiwa_blacklist.yml", 1},
-                      PublicFile{"arc-opt-wbc/models/kuka/hyrodyn/kuka_iiwa_floating_base.yml", 3},
-                      PublicFile{kRh5 + "rh5.yml", 18}, PublicFile{kRh5 + "rh5_hybrid.yml", 18},
-                      PublicFile{kRh5 + "rh5_legs.yml", 3}, PublicFile{kRh5 + "rh5_legs_hybrid.yml", 9},
-                      PublicFile{kRh5 + "rh5_single_leg.yml", 1},
-                      PublicFile{kRh5 + "rh5_single_leg_floating_base.yml", 2},
-                      PublicFile{kRh5 + "rh5_single_leg_hybrid.yml", 4},
-                      PublicFile{"arc-opt-wbc/models/rh5v2/hyrodyn/rh5v2.yml", 1},
-                      PublicFile{"arc-opt-wbc/models/rh5v2/hyrodyn/rh5v2_hybrid.yml", 11},
-                      PublicFile{kHyper2 + "submechanisms.yml", 8}, PublicFile{kHyper2 + "submechanisms_ankle.yml", 1},
-                      PublicFile{kHyper2 + "submechanisms_floating_base.yml", 9},
-                      PublicFile{kHyper2 + "submechanisms_knee.yml", 1},
-                      PublicFile{"dfki-hyrodyn/robot/leg/urdf/submechanisms.yml", 4},
-                      PublicFile{kRh5v2 + "body_submechanism.yml", 1}, PublicFile{kRh5v2 + "submechanisms.yml", 11},
-                      PublicFile{kRh5v2 + "submechanisms_floatingbase.yml", 12},
-                      PublicFile{kRh5v2 + "submechanisms_reduced_numerical.yml", 8}));
+    ::testing::Values(
+        PublicFile{"arc-opt-wbc/models/kuka/hyrodyn/kuka_iiwa.yml", 1},
+        PublicFile{"arc-opt-wbc/models/kuka/hyrodyn/kuka_iiwa_blacklist.yml", 1},
+        PublicFile{"arc-opt-wbc/models/kuka/hyrodyn/kuka_iiwa_floating_base.yml", 3}, PublicFile{kRh5 + "rh5.yml", 18},
+        PublicFile{kRh5 + "rh5_hybrid.yml", 18}, PublicFile{kRh5 + "rh5_legs.yml", 3},
+        PublicFile{kRh5 + "rh5_legs_hybrid.yml", 9}, PublicFile{kRh5 + "rh5_single_leg.yml", 1},
+        PublicFile{kRh5 + "rh5_single_leg_floating_base.yml", 2}, PublicFile{kRh5 + "rh5_single_leg_hybrid.yml", 4},
+        PublicFile{"arc-opt-wbc/models/rh5v2/hyrodyn/rh5v2.yml", 1},
+        PublicFile{"arc-opt-wbc/models/rh5v2/hyrodyn/rh5v2_hybrid.yml", 11},
+        PublicFile{kHyper2 + "submechanisms.yml", 8}, PublicFile{kHyper2 + "submechanisms_ankle.yml", 1},
+        PublicFile{kHyper2 + "submechanisms_floating_base.yml", 9}, PublicFile{kHyper2 + "submechanisms_knee.yml", 1},
+        PublicFile{"dfki-hyrodyn/robot/leg/urdf/submechanisms.yml", 4}, PublicFile{kRh5v2 + "body_submechanism.yml", 1},
+        PublicFile{kRh5v2 + "submechanisms.yml", 11}, PublicFile{kRh5v2 + "submechanisms_floatingbase.yml", 12},
+        PublicFile{kRh5v2 + "submechanisms_reduced_numerical.yml", 8}));
 
 TEST(SubmechanismFile, Rh5SingleLegHybrid) {
   const std::string path = modelPath(kRh5 + "rh5_single_leg_hybrid.yml");
@@ -147,7 +144,8 @@ TEST(SubmechanismFile, Rh5SingleLegHybrid) {
 }
 
 TEST(SubmechanismFile, FreeFlyerAndSerialLabels) {
-  const SubmechanismFile f = loadSubmechanismFile(modelPath("arc-opt-wbc/models/kuka/hyrodyn/kuka_iiwa_floating_base.yml"));
+  const SubmechanismFile f =
+      loadSubmechanismFile(modelPath("arc-opt-wbc/models/kuka/hyrodyn/kuka_iiwa_floating_base.yml"));
   ASSERT_EQ(f.modules.size(), 3u);
   EXPECT_EQ(f.modules[0].type, "3T+3R");
   EXPECT_TRUE(isFreeFlyerModuleType(f.modules[0].type));
@@ -316,10 +314,10 @@ TEST(Smurf, LegResolvesUrdfAndSubmechanisms) {
 // Broken files
 
 struct BrokenCase {
-  const char* file;              ///< under tests/data/submechanisms/ (or a name that does not exist)
+  const char* file;                  ///< under tests/data/submechanisms/ (or a name that does not exist)
   std::vector<std::string> element;  ///< substrings of Error::element() (the module label, the line)
   std::vector<std::string> message;  ///< further substrings of what(), case-insensitive
-  bool smurf = false;            ///< load with loadSmurf instead of loadSubmechanismFile
+  bool smurf = false;                ///< load with loadSmurf instead of loadSubmechanismFile
 };
 std::ostream& operator<<(std::ostream& os, const BrokenCase& c) { return os << c.file; }
 

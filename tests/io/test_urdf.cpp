@@ -173,8 +173,8 @@ TEST(ioUrdfKuka, JointPlacementAndAxisFromTheFile) {
   const Model m = loadUrdf(test::modelPath(kKuka));
   // kuka_lbr_l_joint_2: origin rpy="1.57079632679 0 3.14159265359" xyz="0 0 0.2025", axis z.
   const int i = m.jointIndex("kuka_lbr_l_joint_2");
-  EXPECT_TRUE(m.joint_placement[i].isApprox(SE3(rotationFromRPY(1.57079632679, 0, 3.14159265359), Vector3(0, 0, 0.2025)),
-                                            1e-12));
+  EXPECT_TRUE(m.joint_placement[i].isApprox(
+      SE3(rotationFromRPY(1.57079632679, 0, 3.14159265359), Vector3(0, 0, 0.2025)), 1e-12));
   EXPECT_TRUE(m.axis[i].isApprox(Vector3::UnitZ()));
 }
 
@@ -286,7 +286,8 @@ TEST(ioUrdfFixedJoints, EveryLinkIsAFrame) {
     ASSERT_TRUE(f.has_value());
     EXPECT_EQ(m.frames[*f].body, e.body);
     EXPECT_TRUE(m.frames[*f].placement.isApprox(e.placement, 1e-12))
-        << m.frames[*f].placement.matrix() << "\nexpected\n" << e.placement.matrix();
+        << m.frames[*f].placement.matrix() << "\nexpected\n"
+        << e.placement.matrix();
   }
   EXPECT_FALSE(m.findFrame("arm_to_tool").has_value());  // joints are not frames
   EXPECT_THROW(m.frameIndex("nowhere"), ModelError);

@@ -120,6 +120,7 @@ TEST(SE3, RollPitchYawFollowsUrdf) {
   const Matrix3 R = rotationFromRPY(0, 0, M_PI / 2);
   EXPECT_LT((R * Vector3::UnitX() - Vector3::UnitY()).norm(), 1e-15);
   const Matrix3 R2 = rotationFromRPY(0.3, -0.2, 0.7);
-  const Matrix3 expected = expSO3(Vector3::UnitZ() * 0.7) * expSO3(Vector3::UnitY() * -0.2) * expSO3(Vector3::UnitX() * 0.3);
+  const Matrix3 expected =
+      expSO3(Vector3::UnitZ() * 0.7) * expSO3(Vector3::UnitY() * -0.2) * expSO3(Vector3::UnitX() * 0.3);
   EXPECT_LT((R2 - expected).norm(), 1e-14);
 }

@@ -66,8 +66,12 @@ std::string inertial() {
 }
 
 BookLambda bookLambda(double L1, double L2, double theta0, const std::string& name) {
-  BookLambda b{L1, L2, theta0, std::atan2(L2 * std::sin(theta0), L2 * std::cos(theta0) - L1),
-               std::sqrt(L1 * L1 + L2 * L2 - 2.0 * L1 * L2 * std::cos(theta0)), ""};
+  BookLambda b{L1,
+               L2,
+               theta0,
+               std::atan2(L2 * std::sin(theta0), L2 * std::cos(theta0) - L1),
+               std::sqrt(L1 * L1 + L2 * L2 - 2.0 * L1 * L2 * std::cos(theta0)),
+               ""};
   std::ostringstream x;
   x.precision(17);
   const std::string lim = R"(<limit lower="-3.14" upper="3.14" effort="1" velocity="1"/>)";
@@ -108,10 +112,9 @@ TEST(Rrpr, BookExample7_1to7_3) {
     Eigen::Vector3d G(1.0, (L2 * L2 - L1 * L2 * std::cos(q1)) / (q3 * q3), L1 * L2 * std::sin(q1) / q3);
     err_G = std::max(err_G, (s.G.col(0) - G).cwiseAbs().maxCoeff());
     const double q3d = G[2] * q1d;
-    Eigen::Vector3d g(0.0,
-                      L2 * q1d * (2 * L1 * q3d * std::cos(q1) - 2 * L2 * q3d + L1 * q1d * q3 * std::sin(q1)) /
-                          (q3 * q3 * q3),
-                      -L1 * L2 * q1d * (q3d * std::sin(q1) - q1d * q3 * std::cos(q1)) / (q3 * q3));
+    Eigen::Vector3d g(
+        0.0, L2 * q1d * (2 * L1 * q3d * std::cos(q1) - 2 * L2 * q3d + L1 * q1d * q3 * std::sin(q1)) / (q3 * q3 * q3),
+        -L1 * L2 * q1d * (q3d * std::sin(q1) - q1d * q3 * std::cos(q1)) / (q3 * q3));
     err_g = std::max(err_g, (s.g - g).cwiseAbs().maxCoeff());
     // Eq. 7.15 (K) and 7.10 (φ) at the module's own q.
     const double Q2 = s.q[1] + book.phi0, Q3 = s.q[2] + book.d0;
@@ -121,8 +124,8 @@ TEST(Rrpr, BookExample7_1to7_3) {
     err_phi = std::max({err_phi, std::abs(L1 - L2 * std::cos(q1) + Q3 * std::cos(Q2)),
                         std::abs(Q3 * std::sin(Q2) - L2 * std::sin(q1))});
   }
-  std::printf("book lambda: max |q - eq7.19| %.2e, |G - eq7.20| %.2e, |g - eq7.22| %.2e, |KG| %.2e, |phi| %.2e\n", err_q,
-              err_G, err_g, err_KG, err_phi);
+  std::printf("book lambda: max |q - eq7.19| %.2e, |G - eq7.20| %.2e, |g - eq7.22| %.2e, |KG| %.2e, |phi| %.2e\n",
+              err_q, err_G, err_g, err_KG, err_phi);
   EXPECT_LT(err_q, 1e-13);
   EXPECT_LT(err_G, 1e-13);
   EXPECT_LT(err_g, 1e-12);
@@ -248,9 +251,10 @@ TEST(Rrpr, PublishedModulesMatchNumerical) {
       }
       EXPECT_TRUE(found) << "y = " << y << " is not among the solutions for u = " << u;
     }
-    std::printf("%s: max |q-num| %.2e |G-num| %.2e |g-num| %.2e |G-fd| %.2e |g-fd| %.2e residual %.2e "
-                "u->y->u %.2e (y %.2e) modes %.2e\n",
-                pm.crank.c_str(), e.q, e.G, e.g, e.fd_G, e.fd_g, e.residual, e.roundtrip_u, e.roundtrip_y, e.modes_u);
+    std::printf(
+        "%s: max |q-num| %.2e |G-num| %.2e |g-num| %.2e |G-fd| %.2e |g-fd| %.2e residual %.2e "
+        "u->y->u %.2e (y %.2e) modes %.2e\n",
+        pm.crank.c_str(), e.q, e.G, e.g, e.fd_G, e.fd_g, e.residual, e.roundtrip_u, e.roundtrip_y, e.modes_u);
     EXPECT_LT(e.q, 1e-10);
     EXPECT_LT(e.G, 1e-10);
     EXPECT_LT(e.g, 1e-10);
@@ -305,8 +309,8 @@ TEST(Rrpr, HyRoDynReferenceValues) {
 // joint's axis is 15° away (the robot URDFs give LLHip3 the axis (−0.96593, 0, −0.25882)): not a
 // planar lambda, so the analytical module must refuse it.
 TEST(Rrpr, PublishedLLHip3HasNonParallelAxes) {
-  const ModuleSpec spec = lambdaSpec(test::modelPath("arc-opt-wbc/models/rh5/hyrodyn/LLHip3.urdf"), "LLHip3",
-                                     "LLHip3_B11", "LLHip3_Act1");
+  const ModuleSpec spec =
+      lambdaSpec(test::modelPath("arc-opt-wbc/models/rh5/hyrodyn/LLHip3.urdf"), "LLHip3", "LLHip3_B11", "LLHip3_Act1");
   // The analytical module refuses it, naming file, module and reason ...
   try {
     RrprModule module(spec, "test.yml");
@@ -320,7 +324,8 @@ TEST(Rrpr, PublishedLLHip3HasNonParallelAxes) {
   const SubmechanismPtr mod = createSubmechanism(spec, "test.yml");
   ASSERT_EQ(mod->typeName(), "NUMERICAL");
   bool noted = false;
-  for (const std::string& n : mod->notes()) noted |= n.find("not parallel") != std::string::npos && n.find("numerically") != std::string::npos;
+  for (const std::string& n : mod->notes())
+    noted |= n.find("not parallel") != std::string::npos && n.find("numerically") != std::string::npos;
   EXPECT_TRUE(noted);
   ModuleState s = mod->createState();
   mod->closure(vec1(0.1), vec1(0.0), s);

@@ -262,8 +262,7 @@ TEST_P(Rh5Ankle, OutOfWorkspaceThrowsAndKeepsTheState) {
   const MatrixX G = s.G;
   const auto unchanged = [&] { return s.y == y && s.q == q && s.G == G && s.g == g; };
 
-  for (const Vector2& u : {Vector2(0.5, 0.5), Vector2(-0.5, 0.0), Vector2(0.06, -0.06),
-                           Vector2(std::nan(""), 0.0)}) {
+  for (const Vector2& u : {Vector2(0.5, 0.5), Vector2(-0.5, 0.0), Vector2(0.06, -0.06), Vector2(std::nan(""), 0.0)}) {
     try {
       ankle->independentFromActuated(u, s);
       ADD_FAILURE() << "u = " << u.transpose() << " should be outside the workspace";
@@ -286,8 +285,8 @@ TEST_P(Rh5Ankle, RolesComeFromTheTreeNotFromTheListOrder) {
   const ModuleSpec spec = ankleSpec(GetParam());
   ModuleSpec other = spec;
   const std::string p = std::string(GetParam()) + "Ankle";
-  other.spanning_tree = {p + "_B21", p + "Roll", p + "_B22", p + "Pitch", p + "_E21", p + "_Act2",
-                         p + "_B11", p + "_E11", p + "_B12", p + "_Act1"};
+  other.spanning_tree = {p + "_B21",  p + "Roll", p + "_B22", p + "Pitch", p + "_E21",
+                         p + "_Act2", p + "_B11", p + "_E11", p + "_B12",  p + "_Act1"};
   other.independent = {p + "Pitch", p + "Roll"};
   other.active = {p + "_Act2", p + "_Act1"};
   const auto a = makeAnkle(spec), b = makeAnkle(other);
@@ -296,8 +295,9 @@ TEST_P(Rh5Ankle, RolesComeFromTheTreeNotFromTheListOrder) {
   a->closure(y, yd, sa);
   b->closure(Vector2(y[1], y[0]), Vector2(yd[1], yd[0]), sb);
   for (int i = 0; i < 10; ++i) {
-    const int j = static_cast<int>(std::find(other.spanning_tree.begin(), other.spanning_tree.end(), spec.spanning_tree[i]) -
-                                   other.spanning_tree.begin());
+    const int j =
+        static_cast<int>(std::find(other.spanning_tree.begin(), other.spanning_tree.end(), spec.spanning_tree[i]) -
+                         other.spanning_tree.begin());
     EXPECT_NEAR(sa.q[i], sb.q[j], 1e-15) << spec.spanning_tree[i];
     EXPECT_NEAR(sa.g[i], sb.g[j], 1e-13) << spec.spanning_tree[i];
     EXPECT_NEAR(sa.G(i, 0), sb.G(j, 1), 1e-14) << spec.spanning_tree[i];
@@ -379,13 +379,14 @@ const Table41& table41() {
     std::ostringstream x;
     x.precision(17);
     x << "<robot name=\"table_4_1_ankle\">\n";
-    for (const char* l : {"Shank", "Cross", "Foot", "E1", "E2", "Ball1", "Cylinder1", "Rod1", "Ball2", "Cylinder2", "Rod2"})
+    for (const char* l :
+         {"Shank", "Cross", "Foot", "E1", "E2", "Ball1", "Cylinder1", "Rod1", "Ball2", "Cylinder2", "Rod2"})
       x << "<link name=\"" << l << "\">" << inertial() << "</link>\n";
     const auto joint = [&](const std::string& name, const char* type, const std::string& parent,
                            const std::string& child, const Vector3& xyz, const Vector3& rpy, const char* axis) {
       x << "<joint name=\"" << name << "\" type=\"" << type << "\"><origin xyz=\"" << triple(xyz) << "\" rpy=\""
-        << triple(rpy) << "\"/><parent link=\"" << parent << "\"/><child link=\"" << child << "\"/><axis xyz=\""
-        << axis << "\"/>" << lim << "</joint>\n";
+        << triple(rpy) << "\"/><parent link=\"" << parent << "\"/><child link=\"" << child << "\"/><axis xyz=\"" << axis
+        << "\"/>" << lim << "</joint>\n";
     };
     const Vector3 zero = Vector3::Zero();
     joint("Roll", "revolute", "Shank", "Cross", zero, zero, "1 0 0");
@@ -424,7 +425,8 @@ TEST(Sprr2u1Book, ZeroPoseOffsetPoints) {
   Data data(model);
   forwardKinematics(model, data, model.neutral());
   EXPECT_LT((data.oMi[model.bodyIndex("Rod1")].p * 1e3 - Vector3(-70, 38.45709, 29.96030)).cwiseAbs().maxCoeff(), 1e-5);
-  EXPECT_LT((data.oMi[model.bodyIndex("Rod2")].p * 1e3 - Vector3(-70, -38.45709, 29.96030)).cwiseAbs().maxCoeff(), 1e-5);
+  EXPECT_LT((data.oMi[model.bodyIndex("Rod2")].p * 1e3 - Vector3(-70, -38.45709, 29.96030)).cwiseAbs().maxCoeff(),
+            1e-5);
 }
 
 TEST(Sprr2u1Book, InverseKinematicsTable) {
@@ -432,8 +434,8 @@ TEST(Sprr2u1Book, InverseKinematicsTable) {
   // §2.2.7: (θ, φ) [°] → (d1, d2) [mm], the book's rounding (4 decimals).
   const struct {
     double roll, pitch, d1, d2;
-  } rows[] = {{0, 0, 265.9683, 265.9683},    {10, 0, 259.1164, 272.7662},   {-10, 0, 272.7662, 259.1164},
-              {0, 20, 241.8470, 241.8470},   {0, -20, 292.3521, 292.3521},  {20, 30, 219.5945, 247.6963},
+  } rows[] = {{0, 0, 265.9683, 265.9683},     {10, 0, 259.1164, 272.7662},  {-10, 0, 272.7662, 259.1164},
+              {0, 20, 241.8470, 241.8470},    {0, -20, 292.3521, 292.3521}, {20, 30, 219.5945, 247.6963},
               {-30, -40, 329.2203, 291.6134}, {0, 45, 221.0697, 221.0697},  {0, -51.5, 330.7111, 330.7111},
               {57, 0, 232.6849, 298.6664}};
   for (const auto& row : rows) {
@@ -461,7 +463,9 @@ TEST(Sprr2u1Book, JacobianAndDexterity) {
   EXPECT_LT(maxAbs(J - (Matrix2() << -0.0127228, 0.0127228, -0.0067433, -0.0067433).finished()), 6e-8);
   EXPECT_NEAR(ankle->inverseConditionNumber(Vector2::Zero()), 0.53002, 5e-6);
   // The pure-pitch actuation singularity nearest to zero, φ = 62.600°: det A changes sign there.
-  EXPECT_LT(ankle->actuatorJacobian(degrees(0, 62.59)).determinant() * ankle->actuatorJacobian(degrees(0, 62.61)).determinant(), 0.0);
+  EXPECT_LT(ankle->actuatorJacobian(degrees(0, 62.59)).determinant() *
+                ankle->actuatorJacobian(degrees(0, 62.61)).determinant(),
+            0.0);
   EXPECT_LT(ankle->inverseConditionNumber(degrees(0, 62.600)), 1e-3);
 }
 
@@ -487,7 +491,7 @@ TEST(Sprr2u1Book, SixRealForwardSolutions) {
   const Vector2 u = Vector2(0.221, 0.2283) - L0;
   const std::vector<Vector2> all = ankle->forwardSolutions(u);
   // §2.2.7: exactly six real assembly modes, [°].
-  const Vector2 expected[] = {{5.0327, 39.2843},    {5.0958, 131.9197},   {172.3190, -92.9475},
+  const Vector2 expected[] = {{5.0327, 39.2843},    {5.0958, 131.9197},    {172.3190, -92.9475},
                               {172.3258, -78.3097}, {175.3227, -116.2978}, {175.3010, -54.9134}};
   ASSERT_EQ(all.size(), 6u);
   for (const Vector2& e : expected) {

@@ -49,7 +49,8 @@ ModuleSpec spuSpec(const std::string& which) {
   if (which == "Body") {
     spec.name = "rh5_torso";
     spec.contextual_name = "torso_joint";
-    spec.spanning_tree = {"BodyPitch", "BodyRoll", "Body_B11", "Body_B12", "Body_Act1", "Body_B21", "Body_B22", "Body_Act2"};
+    spec.spanning_tree = {"BodyPitch", "BodyRoll", "Body_B11", "Body_B12",
+                          "Body_Act1", "Body_B21", "Body_B22", "Body_Act2"};
     spec.independent = {"BodyPitch", "BodyRoll"};
     spec.active = {"Body_Act1", "Body_Act2"};
     return spec;
@@ -57,7 +58,8 @@ ModuleSpec spuSpec(const std::string& which) {
   const std::string p = which;  // ALWrist / ARWrist
   spec.name = "rh5_wrist";
   spec.contextual_name = p == "ALWrist" ? "left_wrist_joint" : "right_wrist_joint";
-  spec.spanning_tree = {p + "Yaw", p + "Pitch", p + "_B11", p + "_B12", p + "_Act1", p + "_B21", p + "_B22", p + "_Act2"};
+  spec.spanning_tree = {p + "Yaw",   p + "Pitch", p + "_B11", p + "_B12",
+                        p + "_Act1", p + "_B21",  p + "_B22", p + "_Act2"};
   spec.independent = {p + "Yaw", p + "Pitch"};
   spec.active = {p + "_Act1", p + "_Act2"};
   return spec;
@@ -131,8 +133,8 @@ TEST_P(Spu, JointTableAndRoles) {
   EXPECT_LT(maxAbs(s.q), 1e-12);
   std::printf("[ %s ] base %s, platform %s; f_1 = (%.5f %.5f %.5f), f_2 = (%.5f %.5f %.5f) m; d(0) = (%.5f, %.5f) m\n",
               GetParam(), spu->baseLink().c_str(), spu->platformLink().c_str(), spu->leg(0).f.x(), spu->leg(0).f.y(),
-              spu->leg(0).f.z(), spu->leg(1).f.x(), spu->leg(1).f.y(), spu->leg(1).f.z(), spu->rodLengths(Vector2::Zero())[0],
-              spu->rodLengths(Vector2::Zero())[1]);
+              spu->leg(0).f.z(), spu->leg(1).f.x(), spu->leg(1).f.y(), spu->leg(1).f.z(),
+              spu->rodLengths(Vector2::Zero())[0], spu->rodLengths(Vector2::Zero())[1]);
 }
 
 TEST_P(Spu, AgreesWithNumericalSphericalCut) {
@@ -249,7 +251,7 @@ TEST_P(Spu, TheSpanningTreeGivesTheSameModule) {
   ModuleSpec spec = spuSpec(which);
   ModuleSpec on_tree = spec;
   on_tree.file_path = test::modelPath(which == "rh5v2_Body" ? "arc-opt-wbc/models/rh5v2/urdf/rh5v2_hybrid.urdf"
-                                                             : "arc-opt-wbc/models/rh5/urdf/rh5_hybrid.urdf");
+                                                            : "arc-opt-wbc/models/rh5/urdf/rh5_hybrid.urdf");
   const auto a = makeSpu(spec), b = makeSpu(on_tree);
   ModuleState sa = a->createState(), sb = b->createState();
   std::mt19937 rng(23);
@@ -264,7 +266,8 @@ TEST_P(Spu, TheSpanningTreeGivesTheSameModule) {
   EXPECT_LT(e, 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(Rh5TorsoWristsAndRh5v2Torso, Spu, ::testing::Values("Body", "ALWrist", "ARWrist", "rh5v2_Body"));
+INSTANTIATE_TEST_SUITE_P(Rh5TorsoWristsAndRh5v2Torso, Spu,
+                         ::testing::Values("Body", "ALWrist", "ARWrist", "rh5v2_Body"));
 
 // ---------------------------------------------------------------------------------------------
 // The book's torso (Table 4.4, mm): base points s_i, platform points f_i, R = Rot(X, θ) Rot(Y, φ).
@@ -295,9 +298,9 @@ std::string table44Urdf(double s_offset = 0.0) {
     x << "<link name=\"" << l << "\">" << inertial << "</link>\n";
   const auto joint = [&](const std::string& name, const char* type, const std::string& parent, const std::string& child,
                          const Vector3& xyz, const Vector3& rpy, const char* axis) {
-    x << "<joint name=\"" << name << "\" type=\"" << type << "\"><origin xyz=\"" << triple(xyz) << "\" rpy=\"" << triple(rpy)
-      << "\"/><parent link=\"" << parent << "\"/><child link=\"" << child << "\"/><axis xyz=\"" << axis << "\"/>" << lim
-      << "</joint>\n";
+    x << "<joint name=\"" << name << "\" type=\"" << type << "\"><origin xyz=\"" << triple(xyz) << "\" rpy=\""
+      << triple(rpy) << "\"/><parent link=\"" << parent << "\"/><child link=\"" << child << "\"/><axis xyz=\"" << axis
+      << "\"/>" << lim << "</joint>\n";
   };
   const Vector3 zero = Vector3::Zero();
   joint("Roll", "revolute", "Base", "Cross", zero, zero, "1 0 0");
@@ -331,9 +334,9 @@ std::string writeTemp(const std::string& name, const std::string& text) { return
 TEST(Spu2u1Book, Table44TorsoActuatorLengths) {
   const auto spu = makeSpu(table44Spec(writeTemp("spindle_table44_torso.urdf", table44Urdf())));
   // (θ, φ) [deg] → (d1, d2) [mm] (notes ch3-5 §2.3, derived from Table 4.4).
-  const double rows[][4] = {{0, 0, 240.0656, 240.0656},    {10, 0, 251.5812, 227.5297},   {0, 20, 268.8949, 268.8949},
-                            {0, -20, 208.7213, 208.7213},  {20, 30, 299.6127, 256.7246},  {-30, -40, 138.6007, 223.2257},
-                            {0, -25, 200.8631, 200.8631},  {0, 29, 280.4117, 280.4117},   {36, 0, 275.4564, 192.0171}};
+  const double rows[][4] = {{0, 0, 240.0656, 240.0656},   {10, 0, 251.5812, 227.5297},  {0, 20, 268.8949, 268.8949},
+                            {0, -20, 208.7213, 208.7213}, {20, 30, 299.6127, 256.7246}, {-30, -40, 138.6007, 223.2257},
+                            {0, -25, 200.8631, 200.8631}, {0, 29, 280.4117, 280.4117},  {36, 0, 275.4564, 192.0171}};
   for (const auto& r : rows) {
     const Vector2 d = spu->rodLengths(Vector2(r[0] * kDeg, r[1] * kDeg)) * 1e3;
     EXPECT_NEAR(d[0], r[2], 1e-4) << r[0] << ", " << r[1];

@@ -97,11 +97,11 @@ TEST(Transmission, Rh5v2HeadGAndOffsetAreTheFile) {
   const auto t = makeTransmission(headSpec("rh5v2"));
   // (ActC, ActL, ActR, Pitch, Roll, Yaw): ActC = Yaw, ActL = Roll − Pitch, ActR = −Roll − Pitch.
   MatrixX G(6, 3);
-  G << 0, 0, 1,  //
-      -1, 1, 0,  //
-      -1, -1, 0, //
-      1, 0, 0,   //
-      0, 1, 0,   //
+  G << 0, 0, 1,   //
+      -1, 1, 0,   //
+      -1, -1, 0,  //
+      1, 0, 0,    //
+      0, 1, 0,    //
       0, 0, 1;
   EXPECT_EQ(t->jacobian(), G);
   EXPECT_EQ(t->offset(), VectorX::Zero(6));

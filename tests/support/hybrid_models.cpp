@@ -31,10 +31,11 @@ const std::vector<NamedHybrid>& hybridModels() {
     // to a few digits) would need them to move by ~1e-6 to close exactly, and the closure reports
     // that as non-convergence; the tests stay within 30 % of each module's reach.
     const std::string hy = "arc-opt-wbc/models/hyper-2/submechanisms/";
-    m.push_back({"hyper2", loadHybridModel(modelPath(hy + "HyPer-2_full.urdf"), modelPath(hy + "submechanisms.yml")), 0.3});
-    m.push_back({"hyper2_floating",
-                 loadHybridModel(modelPath(hy + "HyPer-2_full.urdf"), modelPath(hy + "submechanisms_floating_base.yml")),
-                 0.3});
+    m.push_back(
+        {"hyper2", loadHybridModel(modelPath(hy + "HyPer-2_full.urdf"), modelPath(hy + "submechanisms.yml")), 0.3});
+    m.push_back(
+        {"hyper2_floating",
+         loadHybridModel(modelPath(hy + "HyPer-2_full.urdf"), modelPath(hy + "submechanisms_floating_base.yml")), 0.3});
     return m;
   }();
   return models;

@@ -7,12 +7,15 @@
 
 namespace spindle {
 
-/// data.com [m] (and data.vcom [m/s] when v is given). Runs forwardKinematics.
+/// Centre of mass of the whole system in the world frame [m] at q, into data.com (returned).
+/// Runs forwardKinematics(q).
 const Vector3& centerOfMass(const Model& model, Data& data, ConstVectorRef q);
+/// Centre of mass [m] and its velocity data.vcom [m/s], both in the world frame, at (q, v).
+/// Returns data.com. Runs forwardKinematics(q, v).
 const Vector3& centerOfMass(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v);
 
-/// data.Jcom (3×nv) with ċom = Jcom v, and data.com. Runs forwardKinematics(q).
-const Eigen::Matrix<double, 3, Eigen::Dynamic>& jacobianCenterOfMass(const Model& model, Data& data,
-                                                                     ConstVectorRef q);
+/// data.Jcom (3×nv) with ċom = Jcom v, world frame [m/s per unit of v], and data.com [m].
+/// Runs forwardKinematics(q).
+const Eigen::Matrix<double, 3, Eigen::Dynamic>& jacobianCenterOfMass(const Model& model, Data& data, ConstVectorRef q);
 
 }  // namespace spindle

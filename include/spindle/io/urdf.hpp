@@ -13,6 +13,7 @@ namespace spindle {
 struct UrdfOptions {
   /// Add a free-flyer joint between the world and the root link (named `floating_joint_name`).
   bool floating_base = false;
+  /// Name of that joint in Model::joint_name (and of its coordinates, e.g. `floating_base_wx`).
   std::string floating_joint_name = "floating_base";
   /// Turn warnings about physically implausible data (zero or indefinite rotational inertia,
   /// inertias violating the triangle inequality, massless leaves on joints) into errors.
@@ -26,7 +27,8 @@ struct UrdfOptions {
 /// Loads a URDF file. Throws ParseError for malformed or inconsistent files (naming the file, the
 /// element and the reason) and ModelError for structures spindle does not support (planar joints).
 /// Physically implausible data loads, with one entry per problem in Model::warnings, unless
-/// `options.strict` is set.
+/// `options.strict` is set. URDF units are SI already (m, rad, kg, kg m²); body frames are the
+/// links' frames, and the coordinates follow docs/conventions.md.
 Model loadUrdf(const std::string& path, const UrdfOptions& options = {});
 
 /// Same as loadUrdf, from a string; `source_name` is used in messages.

@@ -14,42 +14,44 @@ namespace spindle {
 /// Twists `v[i]` and accelerations `a[i]` are body-fixed (in the frame of body i); `a[i]` is the
 /// classical time derivative of the body twist, ∂V_i/∂t, not including gravity.
 struct Data {
+  /// Sizes every entry for `model` (nbodies, nv, frames) and zeroes the outputs; the only
+  /// allocation. The Data may only be used with that model.
   explicit Data(const Model& model);
 
   std::vector<SE3> X_parent;  ///< ᵖT_i(q)
   std::vector<SE3> oMi;       ///< ⁰T_i(q)
   std::vector<Motion> v;      ///< body twist of body i [rad/s, m/s]
-  std::vector<Motion> a;      ///< body acceleration (without gravity)
-  std::vector<Motion> a_g;    ///< body acceleration with the gravity offset (RNEA)
-  std::vector<Force> f;       ///< wrench transmitted by joint i, in body i
+  std::vector<Motion> a;      ///< body acceleration (without gravity) [rad/s², m/s²]
+  std::vector<Motion> a_g;    ///< body acceleration with the gravity offset (RNEA, ABA), in body i
+  std::vector<Force> f;       ///< wrench transmitted by joint i, in body i [N m, N]
   std::vector<SE3> oMf;       ///< ⁰T_f of each Model::frames entry
   std::vector<Motion> S;      ///< motion subspace of 1-DOF joint i in body i
-  std::vector<Motion> c;      ///< velocity product term ad_{v_i} S_i q̇_i (bias acceleration)
+  std::vector<Motion> c;      ///< velocity product term ad_{v_i} S_i q̇_i (bias acceleration), in body i
 
   VectorX tau;  ///< generalized forces (RNEA output) [N m, N]
-  MatrixX M;    ///< joint-space inertia matrix (CRBA output; full symmetric)
-  VectorX nle;  ///< nonlinear effects C(q,q̇)q̇ + g(q)
-  VectorX g;    ///< generalized gravity
-  VectorX ddq;  ///< ABA output
+  MatrixX M;    ///< joint-space inertia matrix (CRBA output; full symmetric) [kg m², kg m, kg]
+  VectorX nle;  ///< nonlinear effects C(q,q̇)q̇ + g(q) [N m, N]
+  VectorX g;    ///< generalized gravity g(q) [N m, N]
+  VectorX ddq;  ///< ABA output q̈ [rad/s², m/s²] (free flyer: body-twist derivative)
 
   // CRBA workspace
   std::vector<Inertia> Ycrb;  ///< composite rigid-body inertia, in body i
   Matrix6X F;                 ///< force-set columns of the current subtree
 
   // ABA workspace
-  std::vector<Matrix6> IA;   ///< articulated-body inertia in body i
-  std::vector<Vector6> pA;   ///< articulated bias force in body i
-  Matrix6X U;                ///< IA S, one column per velocity coordinate
-  VectorX D_inv;             ///< (Sᵀ IA S)⁻¹ for 1-DOF joints
-  VectorX u;                 ///< τ − Sᵀ pA
+  std::vector<Matrix6> IA;       ///< articulated-body inertia in body i
+  std::vector<Vector6> pA;       ///< articulated bias force in body i
+  Matrix6X U;                    ///< IA S, one column per velocity coordinate
+  VectorX D_inv;                 ///< (Sᵀ IA S)⁻¹ for 1-DOF joints
+  VectorX u;                     ///< τ − Sᵀ pA
   std::vector<Matrix6> Dinv_ff;  ///< (Sᵀ IA S)⁻¹ of free-flyer joints (6×6)
 
   // Centre of mass
-  Vector3 com = Vector3::Zero();      ///< in the world [m]
-  Vector3 vcom = Vector3::Zero();     ///< [m/s]
-  Eigen::Matrix<double, 3, Eigen::Dynamic> Jcom;  ///< ∂com/∂v
-  std::vector<Vector3> subtree_h;     ///< first moment of mass of subtree i, world frame
-  std::vector<double> subtree_mass;
+  Vector3 com = Vector3::Zero();                  ///< centre of mass in the world [m]
+  Vector3 vcom = Vector3::Zero();                 ///< its velocity in the world [m/s]
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Jcom;  ///< ∂com/∂v (3×nv): ċom = Jcom v [m/s]
+  std::vector<Vector3> subtree_h;    ///< first moment of mass of subtree i about the world origin, world frame [kg m]
+  std::vector<double> subtree_mass;  ///< mass of the subtree rooted at body i [kg]
 
   // Jacobian workspace
   Matrix6X J;  ///< a frame Jacobian

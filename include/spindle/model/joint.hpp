@@ -22,12 +22,13 @@ enum class JointType {
 inline int jointNq(JointType t) { return t == JointType::Floating ? 7 : 1; }
 /// Number of velocity coordinates of a joint kind.
 inline int jointNv(JointType t) { return t == JointType::Floating ? 6 : 1; }
+/// Lower-case name of a joint kind for messages: "revolute", "prismatic" or "floating".
 const char* jointTypeName(JointType t);
 
 /// Limits of a 1-DOF joint as given in the URDF. Absent limits are ±infinity.
 struct JointLimits {
-  double lower = -std::numeric_limits<double>::infinity();  ///< [rad] or [m]
-  double upper = std::numeric_limits<double>::infinity();   ///< [rad] or [m]
+  double lower = -std::numeric_limits<double>::infinity();    ///< [rad] or [m]
+  double upper = std::numeric_limits<double>::infinity();     ///< [rad] or [m]
   double velocity = std::numeric_limits<double>::infinity();  ///< [rad/s] or [m/s]
   double effort = std::numeric_limits<double>::infinity();    ///< [N m] or [N]
 };
@@ -35,10 +36,10 @@ struct JointLimits {
 /// A URDF `<mimic>` tag, kept for the transmission modules of later layers:
 /// q_joint = multiplier * q_source + offset.
 struct Mimic {
-  std::string joint;
-  std::string source;
-  double multiplier = 1.0;
-  double offset = 0.0;
+  std::string joint;        ///< the joint that carries the tag (the follower)
+  std::string source;       ///< the joint it follows (the tag's `joint` attribute)
+  double multiplier = 1.0;  ///< change of q_joint per unit of q_source
+  double offset = 0.0;      ///< [rad] or [m], in the unit of q_joint
 };
 
 }  // namespace spindle

@@ -13,29 +13,37 @@ namespace spindle {
 /// origin of b [kg m²]. Stored as (m, h = m c, I_o) so that zero-mass bodies and sums are exact.
 class Inertia {
  public:
+  /// A massless body (all zero).
   Inertia() = default;
+  /// From mass m [kg], first moment h = m c [kg m] and rotational inertia I_o about the origin of
+  /// b [kg m²], all in b.
   Inertia(double mass, const Vector3& first_moment, const Matrix3& inertia_origin)
       : m_(mass), h_(first_moment), I_(inertia_origin) {}
 
   /// From mass, centre of mass c (in b) and the rotational inertia I_c about the centre of mass,
-  /// with axes parallel to b (parallel-axis theorem, book eq. 6.54).
+  /// with axes parallel to b (parallel-axis theorem, book eq. 6.54). Units kg, m, kg m².
   static Inertia fromMassComInertia(double mass, const Vector3& com, const Matrix3& I_com);
+  /// A massless body (all zero).
   static Inertia Zero() { return Inertia(); }
 
+  /// Mass m [kg].
   double mass() const { return m_; }
+  /// First moment of mass h = m c [kg m], in b.
   const Vector3& firstMoment() const { return h_; }
-  /// Centre of mass (zero for a massless body).
+  /// Centre of mass c in b [m] (zero for a massless body).
   Vector3 com() const { return m_ > 0.0 ? Vector3(h_ / m_) : Vector3::Zero(); }
-  /// Rotational inertia about the frame origin.
+  /// Rotational inertia I_o about the origin of b, axes of b [kg m²].
   const Matrix3& inertiaOrigin() const { return I_; }
-  /// Rotational inertia about the centre of mass.
+  /// Rotational inertia about the centre of mass, axes parallel to b [kg m²] (I_o for a massless
+  /// body).
   Matrix3 inertiaCom() const;
 
-  /// Momentum M V of a body moving with twist V (both in b).
-  Force operator*(const Motion& V) const {
-    return {I_ * V.w + h_.cross(V.v), m_ * V.v - h_.cross(V.w)};
-  }
+  /// Momentum M V [N m s, N s] of a body moving with twist V (both in b), as a wrench (angular
+  /// momentum about the origin of b first).
+  Force operator*(const Motion& V) const { return {I_ * V.w + h_.cross(V.v), m_ * V.v - h_.cross(V.w)}; }
+  /// Inertia of two bodies rigidly joined; both must be expressed in the same frame.
   Inertia operator+(const Inertia& o) const { return {m_ + o.m_, h_ + o.h_, I_ + o.I_}; }
+  /// Adds the inertia of a body rigidly joined to this one, expressed in the same frame.
   Inertia& operator+=(const Inertia& o) {
     m_ += o.m_;
     h_ += o.h_;
@@ -46,10 +54,10 @@ class Inertia {
   /// The same body's inertia expressed in frame a, given ᵃT_b: Ad_T⁻ᵀ M_b Ad_T⁻¹ (eq. 6.59).
   Inertia transformedBy(const SE3& aTb) const;
 
-  /// The 6×6 matrix.
+  /// The 6×6 matrix [I_o, [h]; −[h], m·1] in b, (ω, v) ordering.
   Matrix6 matrix() const;
 
-  /// Kinetic energy ½ Vᵀ M V [J].
+  /// Kinetic energy ½ Vᵀ M V [J] of the body moving with twist V in b.
   double kineticEnergy(const Motion& V) const { return 0.5 * (*this * V).dot(V); }
 
  private:

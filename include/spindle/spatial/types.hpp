@@ -7,16 +7,16 @@
 
 namespace spindle {
 
-using Vector3 = Eigen::Vector3d;
-using Vector6 = Eigen::Matrix<double, 6, 1>;
-using Matrix3 = Eigen::Matrix3d;
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
-using VectorX = Eigen::VectorXd;
-using MatrixX = Eigen::MatrixXd;
-using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
-using Quaternion = Eigen::Quaterniond;
+using Vector3 = Eigen::Vector3d;                            ///< a point, direction or 3-vector part
+using Vector6 = Eigen::Matrix<double, 6, 1>;                ///< a twist (ω, v) or wrench (n, f) as numbers
+using Matrix3 = Eigen::Matrix3d;                            ///< a rotation or rotational inertia
+using Matrix6 = Eigen::Matrix<double, 6, 6>;                ///< a spatial operator (Ad, ad, inertia)
+using VectorX = Eigen::VectorXd;                            ///< a coordinate vector (q, v, y, u, τ, ...)
+using MatrixX = Eigen::MatrixXd;                            ///< a dense matrix (M, G, H_y, ...)
+using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;  ///< a frame Jacobian, 6 rows (ω, v)
+using Quaternion = Eigen::Quaterniond;                      ///< a unit quaternion, Eigen's (x, y, z, w)
 
-/// Skew-symmetric matrix [a] such that [a] b = a × b (book eq. 6.3).
+/// Skew-symmetric matrix [a] such that [a] b = a × b (book eq. 6.3); same units as a.
 inline Matrix3 skew(const Vector3& a) {
   Matrix3 s;
   s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;

@@ -10,7 +10,7 @@ namespace spindle {
 /// Options of the Newton solves.
 struct NumericalOptions {
   double tolerance = 1e-13;  ///< on the constraint residual ‖φ‖∞ [m, rad]
-  int max_iterations = 50;
+  int max_iterations = 50;   ///< Newton steps per solve before it counts as not converged
 };
 
 /// The implicit constraints φ(q) = 0 of the module's cut joints are solved by Newton's method for
@@ -46,29 +46,46 @@ class NumericalModule final : public Submechanism {
 
   /// The module URDF actually used (spec.file_path or the spanning tree).
   const std::string& urdfFile() const { return urdf_; }
-  /// Constraint residual φ(q) at the module configuration q (size: number of constraint rows).
+  /// Constraint residual φ(q) [m for translational rows, dimensionless (≈ rad) for rotational
+  /// ones] at the module configuration q (size: constraintRows()).
   VectorX residual(ConstVectorRef q) const;
   /// The module's own tree model (from its URDF).
   const Model& model() const { return model_; }
+  /// Number of constraint rows: the constrained directions of all cut joints.
   int constraintRows() const { return rows_; }
+  /// The cut-joint constraints at the module configuration (q, q̇) (sizes n, n): φ(q) (rows),
+  /// K = ∂φ/∂q (rows × n) and k = −K̇ q̇ (rows), so that φ̈ = 0 reads K q̈ = k (eq. 7.28).
+  /// `s` is a state of this module (createState()), used as workspace; its closure is untouched.
+  /// Allocation-free.
+  void constraints(ConstVectorRef q, ConstVectorRef qd, ModuleState& s, Eigen::Ref<VectorX> phi, Eigen::Ref<MatrixX> K,
+                   Eigen::Ref<VectorX> k) const;
+  /// Module coordinates of the dependent joints the loop constraints leave undetermined at first
+  /// order, which the closure holds at their reference (0); see the notes.
+  const std::vector<int>& heldJoints() const { return locked_idx_; }
   std::vector<std::string> notes() const override { return notes_; }
   /// Adds a remark (e.g. why a module of an analytical type is closed numerically).
   void addNote(const std::string& note) { notes_.push_back(note); }
 
   /// One cut joint, resolved against the module model.
   struct Cut {
-    int pred_frame = 0, succ_frame = 0;
+    ///@{
+    int pred_frame = 0, succ_frame = 0;  ///< indices into model().frames of the predecessor and successor links
+    ///@}
     SE3 succ_T_cut;  ///< ˢT_k, computed at q = 0
     /// One row per constraint axis. Translational rows: φ = aᵀ p_rel, with a the axis. Rotational
     /// rows: φ = aᵀ (R_rel b), with a fixed in the predecessor and b in the successor, chosen from
     /// the cut joint's type (see the class comment), so that φ̇ = cᵀ ω_rel at the solution.
     std::vector<bool> rotational;
-    std::vector<Vector3> a, b;
+    ///@{
+    std::vector<Vector3> a, b;  ///< per row: unit a, and b (rotational rows; zero for translational), see `rotational`
+    ///@}
   };
 
  private:
   struct Work;
   void evaluate(Work& w, const VectorX& q, bool with_jacobian) const;
+  /// w.k = −K̇ q̇ at w.qm (set by evaluate) and q̇ = w.qd.
+  void constraintBias(Work& w) const;
   enum class Solve { Converged, Diverged, Singular };
   Solve newton(Work& w, const std::vector<int>& free_idx) const;
   void solveAlongPath(Work& w, const VectorX& q_start, const std::vector<int>& fixed_idx, ConstVectorRef from,
@@ -79,10 +96,10 @@ class NumericalModule final : public Submechanism {
   NumericalOptions options_;
   std::vector<Cut> cuts_;
   int rows_ = 0;
-  std::vector<int> indep_idx_, dep_idx_;   ///< module joint indices of y and of the rest
-  std::vector<int> nonactive_idx_;         ///< joints solved for when u is given
-  std::vector<int> model_q_, model_v_;     ///< coordinates of the module's joints in model_
-  std::vector<int> locked_idx_;            ///< dependent joints held at their reference
+  std::vector<int> indep_idx_, dep_idx_;  ///< module joint indices of y and of the rest
+  std::vector<int> nonactive_idx_;        ///< joints solved for when u is given
+  std::vector<int> model_q_, model_v_;    ///< coordinates of the module's joints in model_
+  std::vector<int> locked_idx_;           ///< dependent joints held at their reference
   std::vector<std::string> notes_;
 };
 

@@ -9,7 +9,9 @@
 
 namespace spindle {
 
-/// What a type string denotes.
+/// What a type string denotes: a serial chain (SerialModule), the free flyer (FreeFlyerModule),
+/// NUMERICAL (NumericalModule), a type of the analytical library (implemented or not; see
+/// implementedAnalyticalTypes()), or none of these.
 enum class ModuleKind { Serial, FreeFlyer, Numerical, Analytical, Unknown };
 
 /// Classifies a type string: the book's names (1-RRPR, 2-SPRR+1U, ...), the public HyRoDyn names

@@ -12,6 +12,12 @@
 
 namespace spindle {
 
+/// Thrown when a module URDF's revolute axes are not parallel: it is not a planar lambda.
+class NonPlanarLambdaError : public ModelError {
+ public:
+  using ModelError::ModelError;
+};
+
 /// A planar four-bar with one prismatic joint: a crank (revolute, independent y = θ) and a
 /// passive revolute φ hang from the same body; the linear actuator (prismatic, active u = d)
 /// hangs from the passive body. The loop is closed by a revolute cut joint at the origin of the
@@ -28,25 +34,24 @@ namespace spindle {
 /// to about 1e-5 rad, so the crank axis is only nearly parallel to the passive axis; the crank
 /// point's path projected onto that plane is then an ellipse, p(θ) = c₀ + c₁ cos θ + c₂ sin θ,
 /// and γ(y) is exact for it.
-/// Thrown when a module URDF's revolute axes are not parallel: it is not a planar lambda.
-class NonPlanarLambdaError : public ModelError {
- public:
-  using ModelError::ModelError;
-};
-
+///
+/// Module coordinates: y = θ [rad] (crank), u = d [m] (actuator stroke); crankIndex(),
+/// passiveIndex() and actuatorIndex() locate the three joints in q (spec.spanning_tree order).
 class RrprModule final : public Submechanism {
  public:
   /// The module geometry in the plane normal to the passive axis, origin at B, fixed frame
   /// (u₁ towards P at q = 0, u₂ = a_B × u₁; a positive φ turns u₁ towards u₂).
   struct PlanarGeometry {
-    Eigen::Vector2d c0, c1, c2;  ///< crank point: p(θ) = c₀ + c₁ cos θ + c₂ sin θ  (P − B)
+    ///@{
+    Eigen::Vector2d c0, c1, c2;  ///< crank point: p(θ) = c₀ + c₁ cos θ + c₂ sin θ  (P − B) [m]
+    ///@}
     /// Actuator attachment point on the passive body at φ = 0: w(d) = (σ + ε d) ê + h n̂, with ê
     /// the in-plane unit direction of the prismatic axis and n̂ = a_B × ê.
     Eigen::Vector2d e_hat;
-    double sigma = 0.0;  ///< distance along the prismatic line from the foot of B to P at d = 0
-    double h = 0.0;      ///< offset of the prismatic line from B (zero in the book and in RH5)
-    double eps = 1.0;    ///< in-plane part of the unit prismatic axis (1 for an exact lambda)
-    double mode = 1.0;   ///< sign of σ + ε d: the side of B the cut point stays on (from q = 0)
+    double sigma = 0.0;         ///< distance along the prismatic line from the foot of B to P at d = 0 [m]
+    double h = 0.0;             ///< offset of the prismatic line from B [m] (zero in the book and in RH5)
+    double eps = 1.0;           ///< in-plane part of the unit prismatic axis (1 for an exact lambda)
+    double mode = 1.0;          ///< sign of σ + ε d: the side of B the cut point stays on (from q = 0)
     double length_scale = 1.0;  ///< for relative tolerances [m]
   };
 
@@ -62,7 +67,7 @@ class RrprModule final : public Submechanism {
   void closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const override;
   void independentFromActuated(ConstVectorRef u, ModuleState& s) const override;
 
-  /// All crank angles y (size 1 each) that give the actuator value u: both assembly modes, the
+  /// All crank angles y [rad] (size 1 each) that give the actuator value u [m]: both assembly modes, the
   /// one of the reference configuration first, angles in [−π, π]. Empty if u is outside the
   /// workspace; the two entries coincide at the collinear (singular) configuration.
   std::vector<VectorX> solutions(ConstVectorRef u) const;
@@ -70,11 +75,14 @@ class RrprModule final : public Submechanism {
   /// Set when the URDF's axes are parallel (normal) only to within its rounding.
   std::vector<std::string> notes() const override { return notes_; }
 
+  /// The planar geometry read from the module URDF.
   const PlanarGeometry& geometry() const { return geo_; }
   /// Module coordinates (indices into q) of the crank, the passive revolute and the actuator.
+  ///@{
   int crankIndex() const { return i_crank_; }
   int passiveIndex() const { return i_passive_; }
   int actuatorIndex() const { return i_act_; }
+  ///@}
 
  private:
   enum class Reach { Inside, BeyondTriangle, ThroughPivot, NotFinite };

@@ -9,6 +9,8 @@ namespace spindle {
 /// A serial chain: q = y up to the order of the lists, G a permutation, g = 0 (book eq. 7.45).
 class SerialModule final : public Submechanism {
  public:
+  /// From the spec's lists alone (no URDF): every spanning-tree joint must be independent.
+  /// `source_file` names the submechanism file in messages. Throws ModelError otherwise.
   explicit SerialModule(const ModuleSpec& spec, const std::string& source_file = "");
   bool isSerial() const override { return true; }
   std::string typeName() const override { return "serial"; }
@@ -24,6 +26,7 @@ class SerialModule final : public Submechanism {
 /// q = y = (x, y, z, qx, qy, qz, qw) and velocities the body twist (ω, v); no actuators.
 class FreeFlyerModule final : public Submechanism {
  public:
+  /// From the spec alone; throws ModelError if it lists actuated joints.
   explicit FreeFlyerModule(const ModuleSpec& spec);
   bool isSerial() const override { return true; }
   std::string typeName() const override { return "free-flyer"; }

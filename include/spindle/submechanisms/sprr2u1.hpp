@@ -2,6 +2,7 @@
 /// @file sprr2u1.hpp
 /// @brief The RH5 ankle 2-SPRR+1U (book ch. 4.2; HyRoDyn type "2SPRR+1U"), closed analytically.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,8 @@ struct Sprr2u1Options {
 /// legs S-P-R-R join the shank to it. Leg i: a spherical joint at the shank point s_i (in the tree
 /// two revolutes B_i1, B_i2 with a common origin), the actuated prismatic rod Act_i, a revolute at
 /// the rod end k_i and the offset link of length r to a revolute E_i on the foot with axis n̂. The
-/// rod end moves on the circle of radius r about the E_i axis. y = (θ, φ), u = the two rod
-/// coordinates (the prismatic joints' values, zero at the URDF's q = 0).
+/// rod end moves on the circle of radius r about the E_i axis. y = (θ, φ) in spec.independent
+/// order, u = the two rod coordinates (the prismatic joints' values, zero at the URDF's q = 0).
 ///
 /// Geometry comes from the module URDF assembled at q = 0 (the rod end k_i is the origin of the
 /// Act_i child link). Joints are recognised by their place in the tree: roll hangs from the root
@@ -52,28 +53,30 @@ class Sprr2u1Module final : public Submechanism {
   /// One S-P-R-R leg, resolved from the URDF at q = 0.
   struct Leg {
     // Foot side, in the frame of the pitch link (the foot).
-    Vector3 c;   ///< centre of the rod-end circle, on the E axis
-    Vector3 n;   ///< unit E axis n̂
-    Vector3 m0;  ///< unit radial direction from c to the rod end at q = 0
-    double r = 0.0;  ///< offset-link length (circle radius)
+    Vector3 c;       ///< centre of the rod-end circle, on the E axis [m]
+    Vector3 n;       ///< unit E axis n̂
+    Vector3 m0;      ///< unit radial direction from c to the rod end at q = 0
+    double r = 0.0;  ///< offset-link length (circle radius) [m]
     // Shank side, in the module's base frame.
-    Vector3 s;          ///< S-joint centre s_i (origin of B_i1)
+    Vector3 s;  ///< S-joint centre s_i (origin of B_i1) [m]
     /// Axis τ of the revolute at the rod end in the rod end's frame (n̂, m̂, t): (0, 0, 1) in the
     /// book; see the class comment.
     Vector3 tau = Vector3::UnitZ();
-    double tau_plane = 1.0;    ///< ‖(τ_m, τ_t)‖
-    double tau_phase = 0.0;    ///< atan2(τ_t, τ_m)
-    double beta_branch = 1.0;  ///< which of the two rod-end solutions holds q = 0
-    Matrix3 R1;         ///< B_i1 joint frame in the base frame
-    Vector3 a1;         ///< B_i1 axis in its joint frame
-    Matrix3 R12;        ///< B_i2 joint frame in the B_i1 link frame (origin at s_i)
-    Vector3 a2;         ///< B_i2 axis in its joint frame
-    Vector3 o;          ///< rod end in the B_i2 link frame at zero stroke
-    Vector3 a;          ///< prismatic axis in the B_i2 link frame: rod end = o + d a
+    double tau_plane = 1.0;     ///< ‖(τ_m, τ_t)‖
+    double tau_phase = 0.0;     ///< atan2(τ_t, τ_m)
+    double beta_branch = 1.0;   ///< which of the two rod-end solutions holds q = 0
+    Matrix3 R1;                 ///< B_i1 joint frame in the base frame
+    Vector3 a1;                 ///< B_i1 axis in its joint frame
+    Matrix3 R12;                ///< B_i2 joint frame in the B_i1 link frame (origin at s_i)
+    Vector3 a2;                 ///< B_i2 axis in its joint frame
+    Vector3 o;                  ///< rod end in the B_i2 link frame at zero stroke [m]
+    Vector3 a;                  ///< prismatic axis in the B_i2 link frame: rod end = o + d a
     bool rod_through_s = true;  ///< the prismatic line passes through s_i (β_i needs no polish)
-    double stroke_sign = 1.0;  ///< root of ‖o + d a‖ = d_i that gives d = 0 at q = 0
-    double u_branch = 1.0;     ///< which of the two B_i1/B_i2 solutions holds q = 0
-    int iE = -1, iB1 = -1, iB2 = -1, iAct = -1;  ///< module coordinates
+    double stroke_sign = 1.0;   ///< root of ‖o + d a‖ = d_i that gives d = 0 at q = 0
+    double u_branch = 1.0;      ///< which of the two B_i1/B_i2 solutions holds q = 0
+    ///@{
+    int iE = -1, iB1 = -1, iB2 = -1, iAct = -1;  ///< module coordinates (indices into q) of E_i, B_i1, B_i2, Act_i
+    ///@}
   };
 
   /// Loads spec.file_path; `source_file` names the submechanism file in messages. Throws
@@ -87,23 +90,27 @@ class Sprr2u1Module final : public Submechanism {
   /// Newton on the closed-form IK, y ← y + A⁻¹(u − IK(y)) with A = ∂u/∂y, from s.y.
   void independentFromActuated(ConstVectorRef u, ModuleState& s) const override;
 
-  /// IK: the actuator coordinates u for y. Throws NumericalError outside the workspace.
+  /// IK: the actuator coordinates u [m] for y (roll θ and pitch φ [rad], in spec.independent
+  /// order). Throws NumericalError outside the workspace.
   Eigen::Vector2d actuated(const Eigen::Vector2d& y) const;
-  /// The book's actuator lengths d_i = ‖k_i − s_i‖ [m] for y (Table 4.1 / eq. 4.2).
+  /// The book's actuator lengths d_i = ‖k_i − s_i‖ [m] for y [rad] (Table 4.1 / eq. 4.2).
   Eigen::Vector2d rodLengths(const Eigen::Vector2d& y) const;
-  /// A = ∂u/∂y, the inverse of the book's Jacobian J (eq. 4.15: ẏ = J u̇, J = A⁻¹).
+  /// A = ∂u/∂y [m/rad] at y [rad], the inverse of the book's Jacobian J (eq. 4.15: ẏ = J u̇, J = A⁻¹).
   Eigen::Matrix2d actuatorJacobian(const Eigen::Vector2d& y) const;
   /// Dexterity c(J) = σ_min/σ_max of the actuator Jacobian (book §4.2; the same for A and A⁻¹).
   double inverseConditionNumber(const Eigen::Vector2d& y) const;
-  /// All real solutions y ∈ (−π, π]² of IK(y) = u on the nearest-point branch (book ch. 4.2.4:
+  /// All real solutions y ∈ (−π, π]² [rad] of IK(y) = u [m] on the nearest-point branch (book ch. 4.2.4:
   /// up to 8, 6 on the Table 4.1 geometry for d = (221, 228.3) mm): Newton from a seed grid,
   /// duplicates merged; sorted by distance from y = 0. Empty if there is none.
   std::vector<Eigen::Vector2d> forwardSolutions(const Eigen::Vector2d& u) const;
 
+  /// Leg i (0 or 1: the leg of spec.active[i]).
   const Leg& leg(int i) const { return legs_[i]; }
-  /// Module coordinates of roll and pitch.
+  /// Module coordinates (indices into q) of roll and pitch.
+  ///@{
   int rollIndex() const { return i_roll_; }
   int pitchIndex() const { return i_pitch_; }
+  ///@}
 
  private:
   struct Pose;
@@ -113,11 +120,11 @@ class Sprr2u1Module final : public Submechanism {
   /// Places the rod end at angle β on its circle; the stroke from its distance to s.
   const char* placeRodEnd(const Leg& leg, double beta, LegState& l) const;
   /// B_i1, B_i2 pointing the rod at the rod end, the leg's axes and Jacobian.
-  const char* pointRod(const Leg& leg, LegState& l) const;
+  static const char* pointRod(const Leg& leg, LegState& l);
   /// The whole leg for the foot pose: closed-form β, then the S joint (and the polish).
   const char* solveLeg(const Leg& leg, const Pose& foot, LegState& l) const;
   /// The E rate and the leg rates (ḃ1, ḃ2, ḋ) for the foot twist V_F.
-  void legRates(const LegState& l, const Motion& V_F, double& e_dot, Vector3& x) const;
+  static void legRates(const LegState& l, const Motion& V_F, double& e_dot, Vector3& x);
   /// u (and A = ∂u/∂y if asked) for y; nullptr, or why y is outside the workspace.
   const char* evaluateActuators(const Eigen::Vector2d& y, Eigen::Vector2d& u, Eigen::Matrix2d* A) const;
   /// Newton from y with at most max_iterations steps; nullptr, or why it did not converge.
@@ -133,7 +140,7 @@ class Sprr2u1Module final : public Submechanism {
   Vector3 a_roll_, a_pitch_;
   int i_roll_ = 0, i_pitch_ = 1;  ///< module coordinates
   int y_roll_ = 0, y_pitch_ = 1;  ///< positions in y (spec.independent order)
-  Leg legs_[2];
+  std::array<Leg, 2> legs_;
   double length_scale_ = 1.0;  ///< for relative tolerances [m]
 };
 

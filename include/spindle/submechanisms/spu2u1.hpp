@@ -3,6 +3,7 @@
 /// @brief The RH5 torso and wrist 2-SPU+1U (book ch. 4.3; HyRoDyn type "2SPU+1U"), closed
 /// analytically.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -40,17 +41,19 @@ class Spu2u1Module final : public Submechanism {
  public:
   /// One S-P-U leg, resolved from the URDF at q = 0.
   struct Leg {
-    Vector3 f;     ///< platform point f_i (rod end at q = 0), in the platform frame
-    Vector3 s;     ///< S-joint centre s_i (origin of B_i1), in the base frame
-    Matrix3 R1;    ///< B_i1 joint frame in the base frame
-    Vector3 a1;    ///< B_i1 axis in its joint frame
-    Matrix3 R12;   ///< B_i2 joint frame in the B_i1 link frame (origin at s_i)
-    Vector3 a2;    ///< B_i2 axis in its joint frame
-    Vector3 o;     ///< rod end in the B_i2 link frame at zero stroke
-    Vector3 a;     ///< prismatic axis in the B_i2 link frame: rod end = o + d a
+    Vector3 f;                 ///< platform point f_i (rod end at q = 0), in the platform frame [m]
+    Vector3 s;                 ///< S-joint centre s_i (origin of B_i1), in the base frame [m]
+    Matrix3 R1;                ///< B_i1 joint frame in the base frame
+    Vector3 a1;                ///< B_i1 axis in its joint frame
+    Matrix3 R12;               ///< B_i2 joint frame in the B_i1 link frame (origin at s_i)
+    Vector3 a2;                ///< B_i2 axis in its joint frame
+    Vector3 o;                 ///< rod end in the B_i2 link frame at zero stroke [m]
+    Vector3 a;                 ///< prismatic axis in the B_i2 link frame: rod end = o + d a
     double stroke_sign = 1.0;  ///< root of ‖o + d a‖ = d_i that gives d = 0 at q = 0
     double u_branch = 1.0;     ///< which of the two B_i1/B_i2 solutions holds q = 0
-    int iB1 = -1, iB2 = -1, iAct = -1;  ///< module coordinates
+    ///@{
+    int iB1 = -1, iB2 = -1, iAct = -1;  ///< module coordinates (indices into q) of B_i1, B_i2, Act_i
+    ///@}
   };
 
   /// Loads spec.file_path (the module URDF or a spanning tree containing the module);
@@ -74,20 +77,26 @@ class Spu2u1Module final : public Submechanism {
   /// Newton on the closed-form IK, y ← y + A⁻¹(u − IK(y)) with A = ∂u/∂y, from s.y.
   void independentFromActuated(ConstVectorRef u, ModuleState& s) const override;
 
-  /// IK: the actuator coordinates u for y. Throws NumericalError outside the workspace.
+  /// IK: the actuator coordinates u [m] for y (the two U angles [rad], spec.independent order).
+  /// Throws NumericalError outside the workspace.
   Eigen::Vector2d actuated(const Eigen::Vector2d& y) const;
-  /// The book's actuator lengths d_i = ‖k_i − s_i‖ [m] for y (book Table 4.4 / §4.3).
+  /// The book's actuator lengths d_i = ‖k_i − s_i‖ [m] for y [rad] (book Table 4.4 / §4.3).
   Eigen::Vector2d rodLengths(const Eigen::Vector2d& y) const;
-  /// A = ∂u/∂y (the inverse of the book's Jacobian J, ẏ = J u̇).
+  /// A = ∂u/∂y [m/rad] at y [rad] (the inverse of the book's Jacobian J, ẏ = J u̇).
   Eigen::Matrix2d actuatorJacobian(const Eigen::Vector2d& y) const;
 
+  /// Leg i (0 or 1: the leg of spec.active[i]).
   const Leg& leg(int i) const { return legs_[i]; }
-  /// Module coordinates of the proximal (U₁) and distal (U₂) joints of the central U.
+  /// Module coordinates (indices into q) of the proximal (U₁) and distal (U₂) joints of the central U.
+  ///@{
   int proximalIndex() const { return i_u1_; }
   int distalIndex() const { return i_u2_; }
+  ///@}
   /// Platform link and base link names (the link of U₂, the parent of U₁).
+  ///@{
   const std::string& platformLink() const { return platform_link_; }
   const std::string& baseLink() const { return base_link_; }
+  ///@}
 
  private:
   struct Pose;
@@ -102,11 +111,11 @@ class Spu2u1Module final : public Submechanism {
 
   std::string source_;
   Spu2u1Options options_;
-  SE3 X_u1_, X_u2_;      ///< U₁ in the base frame, U₂ in the U₁ link
-  Vector3 a_u1_, a_u2_;  ///< their axes in the joint frames
+  SE3 X_u1_, X_u2_;          ///< U₁ in the base frame, U₂ in the U₁ link
+  Vector3 a_u1_, a_u2_;      ///< their axes in the joint frames
   int i_u1_ = 0, i_u2_ = 1;  ///< module coordinates
   int y_u1_ = 0, y_u2_ = 1;  ///< positions in y (spec.independent order)
-  Leg legs_[2];
+  std::array<Leg, 2> legs_;
   double length_scale_ = 1.0;
   std::string platform_link_, base_link_;
 };

@@ -14,14 +14,16 @@ namespace spindle {
 
 /// Every spanning-tree joint of the module is an independent joint (its row of G is a unit row)
 /// or depends linearly on the independent joints. The dependence is read from the module URDF,
-/// in either form:
+/// in either form (the first is HyRoDyn's MultiJointLinearTransmission):
 ///
-///   <transmission name="...">                       (HyRoDyn's MultiJointLinearTransmission)
+/// @code{.xml}
+///   <transmission name="...">
 ///     <joint name="Act1">
 ///       <depends_on joint="Roll" multiplier="1.0" offset="0"/>
 ///       <depends_on joint="Pitch" multiplier="1.0" offset="0"/>
 ///     </joint>
 ///   </transmission>
+/// @endcode
 ///
 /// giving q_Act1 = Σ multiplier · q_dep + Σ offset, or a URDF mimic tag on the dependent joint
 /// (`<mimic joint="Roll" multiplier="m" offset="o"/>`: q = m q_Roll + o). A joint named in both
@@ -49,7 +51,7 @@ class TransmissionModule final : public Submechanism {
 
   /// ∂q/∂y (n×m), constant.
   const MatrixX& jacobian() const { return G_; }
-  /// q at y = 0 (n).
+  /// q at y = 0 (n) [rad, m].
   const VectorX& offset() const { return offset_; }
 
  private:
