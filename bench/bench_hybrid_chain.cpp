@@ -1,5 +1,6 @@
 // Forward dynamics of a chain of k RH5-knee lambda modules (n = 3k, m = k), k = 1 … 128: the
-// direct method (GᵀMG, O(n³)) against constraint embedding (O(n)). One line per method in kMethods.
+// direct method (GᵀMG, O(n³)) against constraint embedding (O(n)) and the implicit cut-joint
+// constraints (KKT). One line per method in kMethods.
 // scripts/plot_fd_chain.py plots the JSON output (--benchmark_format=json).
 #include <benchmark/benchmark.h>
 
@@ -12,6 +13,7 @@
 #include "module_chains.hpp"
 #include "spindle/hybrid/constraint_embedding.hpp"
 #include "spindle/hybrid/hybrid_data.hpp"
+#include "spindle/hybrid/implicit_dynamics.hpp"
 
 namespace {
 
@@ -28,6 +30,7 @@ struct Method {
 const Method kMethods[] = {
     {"direct", &forwardDynamics},
     {"embedding", &forwardDynamicsEmbedding},
+    {"implicit", &forwardDynamicsImplicit},
 };
 
 constexpr int kMaxChain = 128;
@@ -47,6 +50,9 @@ void runForwardDynamics(benchmark::State& state, ForwardDynamics fd) {
   const VectorX y = test::randomY(hm, rng, 0.5);
   const VectorX yd = VectorX::Constant(hm.m, 0.5);
   const VectorX tau_u = VectorX::Constant(hm.p, 20.0);
+  // One call outside the timing: the implicit method builds its cut-joint workspace on first use,
+  // which is set-up cost, not the cost per call.
+  fd(hm, hd, y, yd, tau_u, nullptr);
   for (auto _ : state) {
     fd(hm, hd, y, yd, tau_u, nullptr);
     benchmark::DoNotOptimize(hd.ydd.data());
