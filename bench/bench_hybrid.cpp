@@ -18,6 +18,7 @@
 
 #include "spindle/error.hpp"
 #include "spindle/hybrid/algorithms.hpp"
+#include "spindle/hybrid/forward_dynamics.hpp"
 
 namespace {
 
@@ -94,9 +95,11 @@ void BM_InverseDynamics(benchmark::State& s, Case* c, bool random) {
   run(s, c, random ? c->y_random : c->y_track,
       [&](const VectorX& y) { inverseDynamics(c->model, *c->data, y, c->yd, c->ydd); });
 }
-void BM_ForwardDynamics(benchmark::State& s, Case* c, bool random) {
+void BM_ForwardDynamics(benchmark::State& s, Case* c, bool random, ForwardDynamicsMethod method) {
+  // The implicit method builds its cut-joint workspace on the first call: not part of the cost.
+  forwardDynamics(c->model, *c->data, c->y_random.front(), c->yd, c->tau_u, method);
   run(s, c, random ? c->y_random : c->y_track,
-      [&](const VectorX& y) { forwardDynamics(c->model, *c->data, y, c->yd, c->tau_u); });
+      [&](const VectorX& y) { forwardDynamics(c->model, *c->data, y, c->yd, c->tau_u, method); });
 }
 
 }  // namespace
@@ -107,12 +110,17 @@ int main(int argc, char** argv) {
   addCase("rh5_leg_numerical", rh5 + "urdf/rh5_single_leg_hybrid.urdf", "spindle/rh5_single_leg_numerical.yml");
   addCase("rh5_legs_analytical", rh5 + "urdf/rh5_legs_hybrid.urdf", rh5 + "hyrodyn/rh5_legs_hybrid.yml");
   addCase("rh5_legs_numerical", rh5 + "urdf/rh5_legs_hybrid.urdf", "spindle/rh5_legs_numerical.yml");
+  addCase("rh5_full_analytical", rh5 + "urdf/rh5_hybrid.urdf", rh5 + "hyrodyn/rh5_hybrid.yml");
   for (const auto& c : cases()) {
     for (bool random : {true, false}) {
       const std::string suffix = c->name + (random ? "/random" : "/tracking");
       benchmark::RegisterBenchmark(("BM_SystemState/" + suffix).c_str(), BM_SystemState, c.get(), random);
       benchmark::RegisterBenchmark(("BM_InverseDynamics/" + suffix).c_str(), BM_InverseDynamics, c.get(), random);
-      benchmark::RegisterBenchmark(("BM_ForwardDynamics/" + suffix).c_str(), BM_ForwardDynamics, c.get(), random);
+      for (ForwardDynamicsMethod method :
+           {ForwardDynamicsMethod::Direct, ForwardDynamicsMethod::Embedding, ForwardDynamicsMethod::Implicit}) {
+        const std::string name = "BM_ForwardDynamics_" + forwardDynamicsMethodName(method) + "/" + suffix;
+        benchmark::RegisterBenchmark(name.c_str(), BM_ForwardDynamics, c.get(), random, method);
+      }
     }
   }
   benchmark::Initialize(&argc, argv);
