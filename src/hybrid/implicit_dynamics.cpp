@@ -126,7 +126,9 @@ ImplicitWorkspace::ImplicitWorkspace(const HybridModel& hm) {
   MZ = MatrixX::Zero(n, hm.m);
   H = MatrixX::Zero(hm.m, hm.m);
   rhs = VectorX::Zero(hm.m);
-  H_llt = Eigen::LLT<MatrixX>(hm.m);
+  // Sized by a factorisation, not by assigning LLT(size): that constructor leaves the info field
+  // uninitialised, and the move assignment reads it (UBSan: invalid enum value).
+  H_llt.compute(MatrixX::Identity(hm.m, hm.m));
   zero_m = VectorX::Zero(hm.m);
 }
 

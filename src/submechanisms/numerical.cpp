@@ -35,7 +35,9 @@ struct LeastSquares {
   void resize(int rows, int cols) {
     A = MatrixX::Zero(rows, cols);
     N = MatrixX::Zero(cols, cols);
-    llt = Eigen::LLT<MatrixX>(cols);
+    // Sized by a factorisation: LLT(size) leaves its info field uninitialised, and assigning it
+    // reads that field (UBSan: invalid enum value).
+    llt.compute(MatrixX::Identity(cols, cols));
   }
   bool factor() {
     N.noalias() = A.transpose() * A;
