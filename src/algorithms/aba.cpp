@@ -9,23 +9,6 @@
 namespace spindle {
 
 namespace {
-// Ad_{X⁻¹}ᵀ Ia Ad_{X⁻¹}: an articulated inertia of the child, [A B; Bᵀ C] in (ω, v) blocks,
-// expressed in the parent frame: rotate the blocks, then shift them by p, which for
-// T = [1 0; −[p] 1] gives A − B[p] + [p]Bᵀ − [p]C[p], B + [p]C, C (half the flops of 6×6 products).
-inline void addTransformedInertia(const SE3& X, const Matrix6& Ia, Matrix6& out) {
-  const Matrix3& R = X.R;
-  const Matrix3 A = R * Ia.topLeftCorner<3, 3>() * R.transpose();
-  const Matrix3 B = R * Ia.topRightCorner<3, 3>() * R.transpose();
-  const Matrix3 C = R * Ia.bottomRightCorner<3, 3>() * R.transpose();
-  const Matrix3 P = skew(X.p);
-  const Matrix3 PC = P * C;
-  const Matrix3 Bp = B + PC;
-  out.topLeftCorner<3, 3>().noalias() += A - B * P + P * B.transpose() - PC * P;
-  out.topRightCorner<3, 3>() += Bp;
-  out.bottomLeftCorner<3, 3>() += Bp.transpose();
-  out.bottomRightCorner<3, 3>() += C;
-}
-
 [[noreturn]] void throwSingular(const Model& model, int i, double d) {
   throw NumericalError(model.source_file, "joint '" + model.joint_name[i] + "'",
                        "articulated inertia about the joint axis is " + std::to_string(d) +
@@ -62,7 +45,7 @@ const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVector
       if (p > 0) {
         const Matrix6 Ia = IA - IA * data.Dinv_ff[i] * IA;
         const Vector6 pa = data.pA[i] + Ia * data.c[i].toVector() + IA * (data.Dinv_ff[i] * data.u.segment<6>(iv));
-        addTransformedInertia(data.X_parent[i], Ia, data.IA[p]);
+        detail::addTransformedInertia(data.X_parent[i], Ia, data.IA[p]);
         data.pA[p] += data.X_parent[i].act(Force(pa)).toVector();
       }
       continue;
@@ -84,7 +67,7 @@ const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVector
       Ia.noalias() -= (Dinv * U) * U.transpose();
       Vector6 pa = data.pA[i] + U * (Dinv * u);
       pa.noalias() += Ia * data.c[i].toVector();
-      addTransformedInertia(data.X_parent[i], Ia, data.IA[p]);
+      detail::addTransformedInertia(data.X_parent[i], Ia, data.IA[p]);
       data.pA[p] += data.X_parent[i].act(Force(pa)).toVector();
     }
   }

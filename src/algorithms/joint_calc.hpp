@@ -80,4 +80,22 @@ inline void projectForce(const Model& model, const Data& data, int i, const Forc
   }
 }
 
+// Used by the tree ABA and the constraint-embedding recursion.
+// Ad_{X⁻¹}ᵀ Ia Ad_{X⁻¹}: an articulated inertia of the child, [A B; Bᵀ C] in (ω, v) blocks,
+// expressed in the parent frame: rotate the blocks, then shift them by p, which for
+// T = [1 0; −[p] 1] gives A − B[p] + [p]Bᵀ − [p]C[p], B + [p]C, C (half the flops of 6×6 products).
+inline void addTransformedInertia(const SE3& X, const Matrix6& Ia, Matrix6& out) {
+  const Matrix3& R = X.R;
+  const Matrix3 A = R * Ia.topLeftCorner<3, 3>() * R.transpose();
+  const Matrix3 B = R * Ia.topRightCorner<3, 3>() * R.transpose();
+  const Matrix3 C = R * Ia.bottomRightCorner<3, 3>() * R.transpose();
+  const Matrix3 P = skew(X.p);
+  const Matrix3 PC = P * C;
+  const Matrix3 Bp = B + PC;
+  out.topLeftCorner<3, 3>().noalias() += A - B * P + P * B.transpose() - PC * P;
+  out.topRightCorner<3, 3>() += Bp;
+  out.bottomLeftCorner<3, 3>() += Bp.transpose();
+  out.bottomRightCorner<3, 3>() += C;
+}
+
 }  // namespace spindle::detail

@@ -23,22 +23,6 @@ namespace spindle {
 
 namespace {
 
-// I_out += Ad_{X⁻¹}ᵀ Ia Ad_{X⁻¹} for X = ᵖT_b: an inertia of body b expressed in frame p. Blockwise
-// (as in aba.cpp): rotate [A B; Bᵀ C], then shift by p.
-void addTransformedInertia(const SE3& X, const Matrix6& Ia, Matrix6& out) {
-  const Matrix3& R = X.R;
-  const Matrix3 A = R * Ia.topLeftCorner<3, 3>() * R.transpose();
-  const Matrix3 B = R * Ia.topRightCorner<3, 3>() * R.transpose();
-  const Matrix3 C = R * Ia.bottomRightCorner<3, 3>() * R.transpose();
-  const Matrix3 P = skew(X.p);
-  const Matrix3 PC = P * C;
-  const Matrix3 Bp = B + PC;
-  out.topLeftCorner<3, 3>().noalias() += A - B * P + P * B.transpose() - PC * P;
-  out.topRightCorner<3, 3>() += Bp;
-  out.bottomLeftCorner<3, 3>() += Bp.transpose();
-  out.bottomRightCorner<3, 3>() += C;
-}
-
 std::string moduleWho(const HybridModel& hm, int module) {
   return "module '" + hm.modules[module]->spec().label() + "'";
 }
@@ -160,7 +144,7 @@ void inertiaPass(const HybridModel& hm, HybridData& hd) {
         d.Dinv_ff[i] = llt.solve(Matrix6::Identity());
         if (p > 0) {
           const Matrix6 Ia = IA - IA * d.Dinv_ff[i] * IA;
-          addTransformedInertia(d.X_parent[i], Ia, d.IA[p]);
+          detail::addTransformedInertia(d.X_parent[i], Ia, d.IA[p]);
         }
         continue;
       }
@@ -172,7 +156,7 @@ void inertiaPass(const HybridModel& hm, HybridData& hd) {
       if (p > 0) {
         Matrix6& Ia = d.IA[i];  // becomes the reduced inertia: the bias pass needs Ia, not IA
         Ia.noalias() -= (d.D_inv[iv] * U) * U.transpose();
-        addTransformedInertia(d.X_parent[i], Ia, d.IA[p]);
+        detail::addTransformedInertia(d.X_parent[i], Ia, d.IA[p]);
       }
       continue;
     }
@@ -195,7 +179,7 @@ void inertiaPass(const HybridModel& hm, HybridData& hd) {
         UA.col(j) += T.act(Force(f)).toVector();
         for (int i = 0; i <= j; ++i) Lf(j, i) += ws.J.col(col + i).dot(f);
       }
-      if (p > 0) addTransformedInertia(T, d.IA[b], I_sum);
+      if (p > 0) detail::addTransformedInertia(T, d.IA[b], I_sum);
     }
     for (int k = 0; k < hm.modules[node.module]->n(); ++k) {
       const double arm = t.armature[v0 + k];
