@@ -13,6 +13,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "spindle/error.hpp"
+#include "utf8_check.hpp"
 
 namespace spindle {
 
@@ -140,6 +141,7 @@ void checkNestingDepth(const std::string& xml, const std::string& file) {
 // One named ParseError per element and attribute URDF requires: a long, linear sequence of checks.
 // NOLINTNEXTLINE(readability-function-cognitive-complexity)
 RawModel validateXml(const std::string& xml, const std::string& file) {
+  detail::checkUtf8(xml, file);
   checkNestingDepth(xml, file);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());

@@ -94,6 +94,36 @@ TEST(ioFuzzRegressions, NestingCheckIgnoresCommentsCdataAndQuotedBrackets) {
   EXPECT_NO_THROW(loadUrdfString(xml, "fuzz.urdf"));
 }
 
+// fuzz/regressions/urdf/tinyxml_readname_truncated_utf8.urdf: a UTF-8 lead byte (0xF4) two bytes
+// before the end of the text, inside a closing tag. TinyXML skips a whole sequence per lead byte and
+// read past the end of the buffer (ASan heap-buffer-overflow in TiXmlBase::ReadName).
+TEST(ioFuzzRegressions, TruncatedUtf8IsRejectedBeforeTinyXml) {
+  const std::string xml = std::string(R"(<robot name="r"><link name="a"/>)") + "\n</robo\xF4>\n";
+  const ParseError e = urdfError(xml);
+  EXPECT_EQ(e.file(), "fuzz.urdf");
+  EXPECT_EQ(e.element(), "line 2, byte " + std::to_string(xml.find('\xF4')));
+  EXPECT_NE(std::string(e.reason()).find("not valid UTF-8 (byte 0xF4)"), std::string::npos) << e.what();
+}
+
+TEST(ioFuzzRegressions, IllFormedUtf8SequencesAreRejected) {
+  // Each is ill-formed by RFC 3629: truncated, stray continuation, overlong, surrogate, > U+10FFFF.
+  for (const std::string bad : {"\xC3", "\x80", "\xC0\xAF", "\xE0\x80\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80",
+                                "\xF5\x80\x80\x80", "\xE2\x82"}) {
+    SCOPED_TRACE(::testing::PrintToString(bad));
+    const std::string xml = R"(<robot name="r"><!-- )" + bad + R"( --><link name="a"/></robot>)";
+    EXPECT_NE(std::string(urdfError(xml).reason()).find("not valid UTF-8"), std::string::npos);
+  }
+}
+
+TEST(ioFuzzRegressions, WellFormedUtf8Loads) {
+  // Two-, three- and four-byte characters in a comment and a link name (ü, €, U+1F916, U+10FFFF).
+  const std::string xml =
+      "<robot name=\"r\"><!-- Kniegelenk \xC3\xBC \xE2\x82\xAC \xF0\x9F\xA4\x96 \xF4\x8F\xBF\xBF -->"
+      "<link name=\"h\xC3\xBC\x66te\"/></robot>";
+  const Model m = loadUrdfString(xml, "fuzz.urdf");
+  EXPECT_EQ(m.nbodies, 1);  // the root link only
+}
+
 // parseSmurfYaml is the from-text entry the SMURF fuzzer uses; it must agree with loadSmurf.
 TEST(ioFuzzRegressions, SmurfFromTextMatchesTheFile) {
   const std::string dir = SPINDLE_MODELS_DIR "/dfki-hyrodyn/robot/leg/smurf/";
