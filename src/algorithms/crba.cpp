@@ -4,37 +4,74 @@
 
 namespace spindle {
 
+namespace {
+
+/// Up to this size the lower triangle is written together with the upper one: M (18 KB) stays in
+/// the L1 cache, and the strided stores cost less than a second pass. Larger matrices are mirrored
+/// afterwards (measured on the 38- and 83-DOF RH5 trees, docs/benchmarks.md).
+constexpr int kMirrorInLoopMaxNv = 48;
+
+}  // namespace
+
+// The composite inertias and the motion subspaces are expressed in the world frame (as Pinocchio
+// does): an entry M(r, c) is then one dot product Sᵣᵀ (Y_i S_c) for every ancestor row r, where the
+// body-frame recursion of the book carries the force through each ancestor's placement first. The
+// world-frame composite inertia of a parent is the plain sum of its children's.
 const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
+  std::vector<Vector6>& Sw = data.S_world;
   for (int i = 1; i < model.nbodies; ++i) {
     detail::jointPlacement(model, data, i, q);
-    data.Ycrb[i] = model.inertia[i];
+    const SE3& oMi = data.oMi[i] = data.oMi[model.parent[i]] * data.X_parent[i];
+    data.Ycrb[i] = model.inertia[i].transformedBy(oMi);
+    const int iv = model.idx_v[i];
+    if (model.joint_type[i] == JointType::Floating) {
+      // Columns of Ad_{⁰T_i}: unit angular rates about and unit velocities along body i's axes.
+      for (int k = 0; k < 3; ++k) {
+        const Vector3 e = oMi.R.col(k);
+        Sw[iv + k].head<3>() = e;
+        Sw[iv + k].tail<3>() = oMi.p.cross(e);
+        Sw[iv + 3 + k].head<3>().setZero();
+        Sw[iv + 3 + k].tail<3>() = e;
+      }
+    } else {
+      const Vector3 w = oMi.R * data.S[i].w;
+      Sw[iv].head<3>() = w;
+      Sw[iv].tail<3>() = oMi.R * data.S[i].v + oMi.p.cross(w);
+    }
   }
   MatrixX& M = data.M;
-  // Only the upper triangle (ancestor rows) is computed; the lower one is mirrored at the end.
+  const bool mirror_in_loop = model.nv <= kMirrorInLoopMaxNv;
   for (int i = model.nbodies - 1; i >= 1; --i) {
     const int iv = model.idx_v[i];
-    for (int k = 0; k < model.joint_nv[i]; ++k) {
-      // Force needed to accelerate the composite body i along this column, carried to the root.
-      Force F = data.Ycrb[i] * detail::subspaceColumn(model, data, i, k);
-      for (int kk = 0; kk <= k; ++kk) M(iv + kk, iv + k) = F.dot(detail::subspaceColumn(model, data, i, kk));
-      for (int j = i; model.parent[j] > 0;) {
-        F = data.X_parent[j].act(F);
-        j = model.parent[j];
-        const int jv = model.idx_v[j];
-        if (model.joint_type[j] == JointType::Floating) {
-          // Sᵀ F with S = 1: the wrench itself.
-          M.block<3, 1>(jv, iv + k) = F.n;
-          M.block<3, 1>(jv + 3, iv + k) = F.f;
-        } else {
-          M(jv, iv + k) = F.dot(data.S[j]);
+    const Inertia& Y = data.Ycrb[i];
+    const Vector3& h = Y.firstMoment();
+    for (int c = iv; c < iv + model.joint_nv[i]; ++c) {
+      // Wrench needed to accelerate the composite body i along this column (world frame).
+      const Vector3 sw = Sw[c].head<3>();
+      const Vector3 sv = Sw[c].tail<3>();
+      // Kept as two 3-vectors: assembling a Vector6 from them stalls on store forwarding.
+      const Vector3 fn = Y.inertiaOrigin() * sw + h.cross(sv);
+      const Vector3 ff = Y.mass() * sv - h.cross(sw);
+      // Rows of joint i up to the diagonal, then of every ancestor joint.
+      int row_begin = iv;
+      int row_end = c + 1;
+      for (int j = i; j > 0;) {
+        for (int r = row_begin; r < row_end; ++r) {
+          M(r, c) = fn.dot(Sw[r].head<3>()) + ff.dot(Sw[r].tail<3>());
+          if (mirror_in_loop) M(c, r) = M(r, c);
         }
+        j = model.parent[j];
+        row_begin = model.idx_v[j];
+        row_end = row_begin + model.joint_nv[j];
       }
     }
     const int p = model.parent[i];
-    if (p > 0) data.Ycrb[p] += data.Ycrb[i].transformedBy(data.X_parent[i]);
+    if (p > 0) data.Ycrb[p] += Y;
   }
-  for (int c = 0; c < model.nv; ++c) {
-    for (int r = c + 1; r < model.nv; ++r) M(r, c) = M(c, r);
+  if (!mirror_in_loop) {
+    for (int c = 0; c < model.nv; ++c) {
+      for (int r = c + 1; r < model.nv; ++r) M(r, c) = M(c, r);
+    }
   }
   M.diagonal() += model.armature;
   return M;

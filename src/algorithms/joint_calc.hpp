@@ -20,6 +20,14 @@ inline Matrix3 axisRotation(const Vector3& a, double q) {
   return R;
 }
 
+/// k if the unit vector a is ±e_k (the other two components exactly zero), else −1.
+inline int coordinateAxis(const Vector3& a) {
+  if (a.y() == 0.0 && a.z() == 0.0) return 0;
+  if (a.x() == 0.0 && a.z() == 0.0) return 1;
+  if (a.x() == 0.0 && a.y() == 0.0) return 2;
+  return -1;
+}
+
 /// ᵖT_i(q) of body i into data.X_parent[i], and its 1-DOF motion subspace into data.S[i].
 template <typename QVec>
 inline void jointPlacement(const Model& model, Data& data, int i, const QVec& q) {
@@ -27,11 +35,25 @@ inline void jointPlacement(const Model& model, Data& data, int i, const QVec& q)
   const int iq = model.idx_q[i];
   SE3& X = data.X_parent[i];
   switch (model.joint_type[i]) {
-    case JointType::Revolute:
-      X.R.noalias() = P.R * axisRotation(model.axis[i], q[iq]);
+    case JointType::Revolute: {
+      const Vector3& a = model.axis[i];
+      const int k = coordinateAxis(a);
+      if (k >= 0) {
+        // Most URDF axes are ±x, ±y or ±z: the rotation only mixes the other two columns of P.R.
+        const double s = a[k] * std::sin(q[iq]);
+        const double c = std::cos(q[iq]);
+        const int k1 = (k + 1) % 3;
+        const int k2 = (k + 2) % 3;
+        X.R.col(k1) = c * P.R.col(k1) + s * P.R.col(k2);
+        X.R.col(k2) = c * P.R.col(k2) - s * P.R.col(k1);
+        X.R.col(k) = P.R.col(k);
+      } else {
+        X.R.noalias() = P.R * axisRotation(a, q[iq]);
+      }
       X.p = P.p;
-      data.S[i] = Motion(model.axis[i], Vector3::Zero());
+      data.S[i] = Motion(a, Vector3::Zero());
       break;
+    }
     case JointType::Prismatic:
       X.R = P.R;
       X.p.noalias() = P.p + P.R * (model.axis[i] * q[iq]);

@@ -22,7 +22,7 @@ struct Data {
   std::vector<SE3> oMi;       ///< ⁰T_i(q)
   std::vector<Motion> v;      ///< body twist of body i [rad/s, m/s]
   std::vector<Motion> a;      ///< body acceleration (without gravity) [rad/s², m/s²]
-  std::vector<Motion> a_g;    ///< body acceleration with the gravity offset (RNEA, ABA), in body i
+  std::vector<Motion> a_g;    ///< body acceleration with the gravity offset (RNEA), in body i
   std::vector<Force> f;       ///< wrench transmitted by joint i, in body i [N m, N]
   std::vector<SE3> oMf;       ///< ⁰T_f of each Model::frames entry
   std::vector<Motion> S;      ///< motion subspace of 1-DOF joint i in body i
@@ -35,12 +35,16 @@ struct Data {
   VectorX ddq;  ///< ABA output q̈ [rad/s², m/s²] (free flyer: body-twist derivative)
 
   // CRBA workspace
-  std::vector<Inertia> Ycrb;  ///< composite rigid-body inertia, in body i
-  Matrix6X F;                 ///< force-set columns of the current subtree
+  std::vector<Inertia> Ycrb;     ///< composite rigid-body inertia of the subtree of body i, in the world frame
+  std::vector<Vector6> S_world;  ///< motion-subspace column of each velocity coordinate in the world frame, (ω, v)
 
-  // ABA workspace
-  std::vector<Matrix6> IA;       ///< articulated-body inertia in body i
-  std::vector<Vector6> pA;       ///< articulated bias force in body i
+  // ABA workspace. The tree ABA works in the world frame; the constraint-embedding ABA
+  // (hybrid/constraint_embedding.hpp) uses IA, pA, D_inv, u and Dinv_ff in body frames.
+  std::vector<Matrix6> IA;       ///< articulated-body inertia of body i (world frame in aba())
+  std::vector<Vector6> pA;       ///< articulated bias force of body i (world frame in aba())
+  std::vector<Vector6> v_world;  ///< aba(): spatial velocity of body i in the world frame, (ω, v)
+  std::vector<Vector6> c_world;  ///< aba(): velocity-product acceleration of body i, world frame
+  std::vector<Vector6> a_world;  ///< aba(): spatial acceleration of body i incl. gravity, world frame
   Matrix6X U;                    ///< IA S, one column per velocity coordinate
   VectorX D_inv;                 ///< (Sᵀ IA S)⁻¹ for 1-DOF joints
   VectorX u;                     ///< τ − Sᵀ pA

@@ -66,4 +66,38 @@ class Inertia {
   Matrix3 I_ = Matrix3::Zero();
 };
 
+// Inline: the CRBA and the ABA call these once per body.
+inline Matrix6 Inertia::matrix() const {
+  Matrix6 M;
+  const Matrix3 H = skew(h_);
+  M.topLeftCorner<3, 3>() = I_;
+  M.topRightCorner<3, 3>() = H;
+  M.bottomLeftCorner<3, 3>() = -H;
+  M.bottomRightCorner<3, 3>() = m_ * Matrix3::Identity();
+  return M;
+}
+
+inline Inertia Inertia::transformedBy(const SE3& aTb) const {
+  // With h' = R h + m p: I'_o = R I_o Rᵀ − ([Rh][p] + [p][Rh] + m [p]²). Expanding [a][b] = b aᵀ −
+  // (a·b) 1 and writing w = R h + m p / 2 gives R I_o Rᵀ − (p wᵀ + w pᵀ) + 2 (w·p) 1: no division
+  // by m, so massless bodies stay exact. The result is symmetric: six entries are computed.
+  const Matrix3& R = aTb.R;
+  const Vector3& p = aTb.p;
+  const Vector3 Rh = R * h_;
+  const Vector3 w = Rh + (0.5 * m_) * p;
+  const double t = 2.0 * w.dot(p);
+  Matrix3 A;
+  A.noalias() = R * I_;
+  // (A Rᵀ)(r, c) = A.row(r) · R.row(c)
+  const auto entry = [&](int r, int c) {
+    return A(r, 0) * R(c, 0) + A(r, 1) * R(c, 1) + A(r, 2) * R(c, 2) - p[r] * w[c] - w[r] * p[c];
+  };
+  const double i01 = entry(0, 1);
+  const double i02 = entry(0, 2);
+  const double i12 = entry(1, 2);
+  Matrix3 I;
+  I << entry(0, 0) + t, i01, i02, i01, entry(1, 1) + t, i12, i02, i12, entry(2, 2) + t;
+  return {m_, Rh + m_ * p, I};
+}
+
 }  // namespace spindle
