@@ -176,5 +176,5 @@ TEST_P(TreeDynamics, EnergyRateEqualsJointPowerAlongSimulatedMotion) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, TreeDynamics, ::testing::Range(0, 4),
+INSTANTIATE_TEST_SUITE_P(Models, TreeDynamics, ::testing::Range(0, 5),
                          [](const auto& info) { return treeModels()[info.param].name; });

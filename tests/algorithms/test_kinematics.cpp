@@ -163,5 +163,5 @@ TEST_P(TreeKinematics, IntegrateAndDifferenceAreInverse) {
   checkConfiguration(m, q1, 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, TreeKinematics, ::testing::Range(0, 4),
+INSTANTIATE_TEST_SUITE_P(Models, TreeKinematics, ::testing::Range(0, 5),
                          [](const auto& info) { return treeModels()[info.param].name; });

@@ -15,8 +15,10 @@ std::string modelPath(const std::string& relative);
 /// Absolute path of a file under tests/data/.
 std::string dataPath(const std::string& relative);
 
-/// A named test model: the KUKA iiwa (7 DOF), the RH5 leg spanning tree (18 DOF), the full RH5
-/// spanning tree with a free flyer (83 DOF), and RH5 legs with a free flyer.
+/// A named test model: the KUKA iiwa (7 DOF), the RH5 leg spanning tree (18 DOF), RH5 legs with a
+/// free flyer, a small tree with every joint kind (general-axis revolute, a free flyer below a
+/// revolute joint, prismatic, two branches) and, last, the full RH5 spanning tree with a free
+/// flyer (83 DOF).
 struct NamedModel {
   std::string name;
   Model model;
