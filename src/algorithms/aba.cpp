@@ -45,22 +45,9 @@ const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVector
     const int iv = model.idx_v[i];
     detail::jointPlacement(model, data, i, q);
     const SE3& oMi = data.oMi[i] = data.oMi[p] * data.X_parent[i];
-    Vector6 vj;
-    if (model.joint_type[i] == JointType::Floating) {
-      for (int k = 0; k < 3; ++k) {
-        const Vector3 e = oMi.R.col(k);
-        Sw[iv + k].head<3>() = e;
-        Sw[iv + k].tail<3>() = oMi.p.cross(e);
-        Sw[iv + 3 + k].head<3>().setZero();
-        Sw[iv + 3 + k].tail<3>() = e;
-      }
-      vj = freeFlyerColumns(Sw, iv) * v.segment<6>(iv);
-    } else {
-      const Vector3 w = oMi.R * data.S[i].w;
-      Sw[iv].head<3>() = w;
-      Sw[iv].tail<3>() = oMi.R * data.S[i].v + oMi.p.cross(w);
-      vj = Sw[iv] * v[iv];
-    }
+    detail::worldSubspace(model, data, i, oMi);
+    const Vector6 vj = model.joint_type[i] == JointType::Floating ? Vector6(freeFlyerColumns(Sw, iv) * v.segment<6>(iv))
+                                                                  : Vector6(Sw[iv] * v[iv]);
     const Vector6 vi = data.v_world[p] + vj;
     data.v_world[i] = vi;
     data.c_world[i] = motionCross(vi, vj);

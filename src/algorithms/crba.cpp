@@ -23,21 +23,7 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
     detail::jointPlacement(model, data, i, q);
     const SE3& oMi = data.oMi[i] = data.oMi[model.parent[i]] * data.X_parent[i];
     data.Ycrb[i] = model.inertia[i].transformedBy(oMi);
-    const int iv = model.idx_v[i];
-    if (model.joint_type[i] == JointType::Floating) {
-      // Columns of Ad_{⁰T_i}: unit angular rates about and unit velocities along body i's axes.
-      for (int k = 0; k < 3; ++k) {
-        const Vector3 e = oMi.R.col(k);
-        Sw[iv + k].head<3>() = e;
-        Sw[iv + k].tail<3>() = oMi.p.cross(e);
-        Sw[iv + 3 + k].head<3>().setZero();
-        Sw[iv + 3 + k].tail<3>() = e;
-      }
-    } else {
-      const Vector3 w = oMi.R * data.S[i].w;
-      Sw[iv].head<3>() = w;
-      Sw[iv].tail<3>() = oMi.R * data.S[i].v + oMi.p.cross(w);
-    }
+    detail::worldSubspace(model, data, i, oMi);
   }
   MatrixX& M = data.M;
   const bool mirror_in_loop = model.nv <= kMirrorInLoopMaxNv;

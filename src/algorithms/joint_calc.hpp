@@ -68,6 +68,27 @@ inline void jointPlacement(const Model& model, Data& data, int i, const QVec& q)
   }
 }
 
+/// The motion-subspace columns of joint i in the world frame into data.S_world[idx_v[i] ...],
+/// given ⁰T_i; a free flyer's six columns are those of Ad_{⁰T_i} (used by the CRBA and the ABA).
+inline void worldSubspace(const Model& model, Data& data, int i, const SE3& oMi) {
+  std::vector<Vector6>& Sw = data.S_world;
+  const int iv = model.idx_v[i];
+  if (model.joint_type[i] == JointType::Floating) {
+    // Unit angular rates about and unit velocities along body i's axes.
+    for (int k = 0; k < 3; ++k) {
+      const Vector3 e = oMi.R.col(k);
+      Sw[iv + k].head<3>() = e;
+      Sw[iv + k].tail<3>() = oMi.p.cross(e);
+      Sw[iv + 3 + k].head<3>().setZero();
+      Sw[iv + 3 + k].tail<3>() = e;
+    }
+    return;
+  }
+  const Vector3 w = oMi.R * data.S[i].w;
+  Sw[iv].head<3>() = w;
+  Sw[iv].tail<3>() = oMi.R * data.S[i].v + oMi.p.cross(w);
+}
+
 /// Joint velocity S q̇ in the child frame.
 template <typename VVec>
 inline Motion jointVelocity(const Model& model, const Data& data, int i, const VVec& v) {
