@@ -7,6 +7,12 @@
 // (shrunk to the mechanisms' workspaces), so numerical modules pay for a cold-ish Newton solve from
 // the previous, unrelated state. "tracking": consecutive states 1 ms apart along a smooth motion,
 // as in a control loop, where the warm start is close.
+//
+// BM_ModuleClosure/<case>/<module>: one module's loop closure γ, G = ∂q/∂y and g (the q̈ bias)
+// alone, as systemState calls it, on the same states (the module's slice of y and ẏ). The RH5
+// leg's spanning tree has the ankle's rods through their S joints; .../left_ankle_joint@LLAnkle.urdf
+// is the same module built from DFKI's module URDF, whose Act1 misses its S joint by 30 µm (the
+// closed form polished by Newton steps).
 
 #include <benchmark/benchmark.h>
 
@@ -19,6 +25,7 @@
 #include "spindle/error.hpp"
 #include "spindle/hybrid/algorithms.hpp"
 #include "spindle/hybrid/forward_dynamics.hpp"
+#include "spindle/submechanisms/registry.hpp"
 
 namespace {
 
@@ -102,6 +109,16 @@ void BM_ForwardDynamics(benchmark::State& s, Case* c, bool random, ForwardDynami
       [&](const VectorX& y) { forwardDynamics(c->model, *c->data, y, c->yd, c->tau_u, method); });
 }
 
+// Module `module` of c, or `replacement` (a module of the same joints) in its place.
+void BM_ModuleClosure(benchmark::State& s, Case* c, bool random, int module, SubmechanismPtr replacement) {
+  const HybridModel& hm = c->model;
+  const Submechanism& mod = replacement ? *replacement : *hm.modules[module];
+  ModuleState ms = mod.createState();
+  const int oy = hm.y_offset[module], od = hm.yd_offset[module];
+  run(s, c, random ? c->y_random : c->y_track,
+      [&](const VectorX& y) { mod.closure(y.segment(oy, mod.nqy()), c->yd.segment(od, mod.m()), ms); });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -120,6 +137,28 @@ int main(int argc, char** argv) {
            {ForwardDynamicsMethod::Direct, ForwardDynamicsMethod::Embedding, ForwardDynamicsMethod::Implicit}) {
         const std::string name = "BM_ForwardDynamics_" + forwardDynamicsMethodName(method) + "/" + suffix;
         benchmark::RegisterBenchmark(name.c_str(), BM_ForwardDynamics, c.get(), random, method);
+      }
+      // The modules of the single leg one by one (the legs and the full RH5 repeat them).
+      if (c->name != "rh5_leg_analytical") continue;
+      for (int i = 0; i < c->model.moduleCount(); ++i) {
+        const Submechanism& mod = *c->model.modules[i];
+        if (mod.isSerial()) continue;
+        const std::string& label = mod.spec().contextual_name.empty() ? mod.spec().name : mod.spec().contextual_name;
+        const std::string mode = random ? "/random" : "/tracking";
+        benchmark::RegisterBenchmark(("BM_ModuleClosure/" + c->name + "/" + label + mode).c_str(), BM_ModuleClosure,
+                                     c.get(), random, i, SubmechanismPtr());
+        if (mod.typeName() != "2-SPRR+1U") continue;
+        ModuleSpec spec = mod.spec();
+        spec.file_path = modelPath(rh5 + "hyrodyn/LLAnkle.urdf");
+        SubmechanismPtr own;
+        try {
+          own = createSubmechanism(spec, "bench_hybrid");
+        } catch (const Error& e) {
+          std::fprintf(stderr, "bench_hybrid: skipping the LLAnkle.urdf ankle: %s\n", e.what());
+          continue;
+        }
+        benchmark::RegisterBenchmark(("BM_ModuleClosure/" + c->name + "/" + label + "@LLAnkle.urdf" + mode).c_str(),
+                                     BM_ModuleClosure, c.get(), random, i, own);
       }
     }
   }

@@ -3,10 +3,10 @@
 #include "damped_newton.hpp"
 #include "module_geometry.hpp"
 
-#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -21,11 +21,7 @@ namespace {
 using detail::angleAbout;
 using detail::indexOf;
 using detail::moduleLabel;
-using detail::pointAcceleration;
-using detail::pointAlong;
-using detail::pointVelocity;
 using detail::revoluteTwist;
-using detail::rotation;
 using detail::str;
 
 using Vector2 = Eigen::Vector2d;
@@ -48,140 +44,469 @@ struct LegRoles {
   int b1 = -1, b2 = -1, act = -1;  // tree bodies
 };
 
+// The closure's hot path computes in these plain 3-vectors, 3×3 matrices (by rows) and twists:
+// Eigen vectorises a Vector3 as a packet and a scalar, and a cross product's coefficients, written
+// one by one and read back as a packet, stall store forwarding at nearly every step of the long
+// dependent chains below. Same formulas as Eigen's (and detail::'s) for the same operations.
+struct V3 {
+  double x = 0.0, y = 0.0, z = 0.0;
+  V3() = default;
+  constexpr V3(double x_, double y_, double z_) : x(x_), y(y_), z(z_) {}
+  explicit V3(const Vector3& v) : x(v[0]), y(v[1]), z(v[2]) {}
+};
+[[gnu::always_inline]] inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+[[gnu::always_inline]] inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+[[gnu::always_inline]] inline V3 operator*(double s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
+[[gnu::always_inline]] inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+[[gnu::always_inline]] inline V3 cross(const V3& a, const V3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+struct M3 {
+  V3 r0, r1, r2;  // rows
+  M3() = default;
+  M3(const V3& a, const V3& b, const V3& c) : r0(a), r1(b), r2(c) {}
+  explicit M3(const Matrix3& m)
+      : r0(m(0, 0), m(0, 1), m(0, 2)), r1(m(1, 0), m(1, 1), m(1, 2)), r2(m(2, 0), m(2, 1), m(2, 2)) {}
+};
+[[gnu::always_inline]] inline V3 operator*(const M3& m, const V3& v) {
+  return {dot(m.r0, v), dot(m.r1, v), dot(m.r2, v)};
+}
+/// Mᵀ v.
+[[gnu::always_inline]] inline V3 transposeTimes(const M3& m, const V3& v) {
+  return v.x * m.r0 + v.y * m.r1 + v.z * m.r2;
+}
+[[gnu::always_inline]] inline M3 operator*(const M3& a, const M3& b) {
+  return {transposeTimes(b, a.r0), transposeTimes(b, a.r1), transposeTimes(b, a.r2)};
+}
+
+/// Rot(a, θ) for the unit axis a from c = cos θ and s = sin θ (Eigen's AngleAxis formula).
+[[gnu::always_inline]] inline M3 rotation(const V3& a, double c, double s) {
+  const V3 sa = s * a;
+  const V3 ca = (1.0 - c) * a;
+  return {{ca.x * a.x + c, ca.x * a.y - sa.z, ca.x * a.z + sa.y},
+          {ca.x * a.y + sa.z, ca.y * a.y + c, ca.y * a.z - sa.x},
+          {ca.x * a.z - sa.y, ca.y * a.z + sa.x, ca.z * a.z + c}};
+}
+/// Rot(a, θ) x for the unit axis a, from cos θ and sin θ (Rodrigues).
+[[gnu::always_inline]] inline V3 rotate(const V3& a, double c, double s, const V3& x) {
+  return c * x + s * cross(a, x) + ((1.0 - c) * dot(a, x)) * a;
+}
+
+/// A twist (angular, linear at the base origin) and the operations of detail:: on Motion.
+struct Twist {
+  V3 w, v;
+};
+[[gnu::always_inline]] inline Twist operator+(const Twist& a, const Twist& b) { return {a.w + b.w, a.v + b.v}; }
+[[gnu::always_inline]] inline Twist operator*(double s, const Twist& a) { return {s * a.w, s * a.v}; }
+/// The motion cross product a ×ₘ b.
+[[gnu::always_inline]] inline Twist cross(const Twist& a, const Twist& b) {
+  return {cross(a.w, b.w), cross(a.w, b.v) + cross(a.v, b.w)};
+}
+[[gnu::always_inline]] inline Twist revoluteTwist(const V3& w, const V3& p) { return {w, cross(p, w)}; }
+[[gnu::always_inline]] inline V3 pointVelocity(const Twist& V, const V3& p) { return V.v + cross(V.w, p); }
+
+// atan2 without glibc's, which saves and restores the rounding mode (stmxcsr/ldmxcsr, where
+// perf finds half of its time): the six angles of q took a fifth of the closure. This one reduces
+// to t = min(|x|, |y|)/max(|x|, |y|) ∈ [0, 1] and takes atan t = atan c + atan u with c = k/8
+// nearest to t and u = (t − c)/(1 + t c), |u| ≤ 1/16, from the odd Taylor series of atan u to u¹³
+// (the next term is below 1e-18 u), carrying u's rounding error and the low parts of the
+// tabulated constants: within 0.9 ulp of the exact value (glibc's: 0.52 ulp; of 10⁸ random
+// arguments 0.4 % give a result one ulp from glibc's). It needs a fused multiply-add in hardware;
+// without one, and for zeros, infinities and NaN, it is std::atan2.
+//
+// kAngleBase[b][k] = (hi, lo) of atan c, π/2 − atan c, π − atan c, π/2 + atan c for c = k/8 (b: the
+// octant's reflection: |y| > |x| adds 1, x < 0 adds 2), computed to 50 digits.
+constexpr double kAngleBase[4][9][2] = {
+    // atan c
+    {{0.0, 0.0},
+     {0.12435499454676144, -3.1253241424539383e-18},
+     {0.24497866312686414, 1.0698755618734451e-17},
+     {0.35877067027057225, -2.4623815582638635e-17},
+     {0.4636476090008061, 2.2698777452961687e-17},
+     {0.5585993153435624, -5.4556305485916264e-18},
+     {0.6435011087932844, 1.5834785051444286e-17},
+     {0.7188299996216245, -2.1478388444456983e-17},
+     {0.7853981633974483, 3.061616997868383e-17}},
+    // π/2 − atan c
+    {{1.5707963267948966, 6.123233995736766e-17},
+     {1.446441332248135, 9.211323971545052e-17},
+     {1.3258176636680326, -8.824429373951136e-17},
+     {1.2120256565243244, 3.034500430874847e-17},
+     {1.1071487177940904, 9.40447137356638e-17},
+     {1.0121970114513341, 6.668797050595929e-17},
+     {0.9272952180016122, 4.5397554905923374e-17},
+     {0.8519663271732721, -2.831157406069101e-17},
+     {0.7853981633974483, 3.061616997868383e-17}},
+    // π − atan c
+    {{3.141592653589793, 1.2246467991473532e-16},
+     {3.017237659043032, -6.869902525221314e-17},
+     {2.896613990462929, 1.950326511428876e-16},
+     {2.782821983319221, 9.157734426611613e-17},
+     {2.677945044588987, 1.5527705369303147e-16},
+     {2.5829933382462307, 1.2792031046332694e-16},
+     {2.498091544796509, -4.392407599224622e-18},
+     {2.4227626539681686, 1.439430683591923e-16},
+     {2.356194490192345, 9.184850993605148e-17}},
+    // π/2 + atan c
+    {{1.5707963267948966, 6.123233995736766e-17},
+     {1.695151321341658, 3.0351440199284805e-17},
+     {1.8157749899217608, -1.133563127078463e-17},
+     {1.9295669970654687, 9.211967560598685e-17},
+     {2.0344439357957027, 2.841996617907152e-17},
+     {2.129395642138459, 5.577670940877603e-17},
+     {2.214297435588181, 1.880894274713276e-16},
+     {2.289626326416521, 3.975395151291068e-17},
+     {2.356194490192345, 9.184850993605148e-17}},
+};
+
+double angleOf(double y, double x) {
+#if defined(__FP_FAST_FMA)
+  const double ax = std::abs(x);
+  const double ay = std::abs(y);
+  if (!(std::max(ax, ay) < std::numeric_limits<double>::infinity()) || (ax == 0.0 && ay == 0.0)) {
+    return std::atan2(y, x);
+  }
+  const bool swap = ay > ax;
+  const double num = swap ? ax : ay;
+  const double den = swap ? ay : ax;
+  const int k = static_cast<int>(8.0 * (num / den) + 0.5);
+  const double c = 0.125 * k;
+  // u = (num − c den)/(den + c num). The numerator cancels: num − c den exactly as nn + nn_lo
+  // (c den = ph − nn_lo exactly, num − ph exact by Sterbenz); u_lo is the quotient's error.
+  const double ph = c * den;
+  const double nn = num - ph;
+  const double nn_lo = -std::fma(c, den, -ph);
+  const double dd = std::fma(c, num, den);
+  const double u = nn / dd;
+  const double u_lo = (std::fma(-u, dd, nn) + nn_lo) / dd;
+  const double s = u * u;
+  const double q =
+      -1.0 / 3.0 + s * (1.0 / 5.0 + s * (-1.0 / 7.0 + s * (1.0 / 9.0 + s * (-1.0 / 11.0 + s * (1.0 / 13.0)))));
+  const int b = (swap ? 1 : 0) + (x < 0.0 ? 2 : 0);
+  const double sign = b == 0 || b == 3 ? 1.0 : -1.0;
+  const double v = sign * u;
+  const double v_lo = sign * (u_lo + u * (s * q));
+  // hi + v exactly as r0 + e0 (Fast2Sum: |hi| ≥ |v|), then the small terms.
+  const double hi = kAngleBase[b][k][0];
+  const double r0 = hi + v;
+  const double e0 = (hi - r0) + v;
+  const double r = r0 + (e0 + (kAngleBase[b][k][1] + v_lo));
+  return std::signbit(y) ? -r : r;
+#else
+  return std::atan2(y, x);
+#endif
+}
 }  // namespace
 
 // The foot (pitch link) in the base frame and the unit twists of roll and pitch.
 struct Sprr2u1Module::Pose {
-  Matrix3 R;
-  Vector3 p;
-  Motion xi_roll, xi_pitch;
+  M3 R;
+  V3 p;
+  Twist xi_roll, xi_pitch;
 };
 
 // One leg for a foot pose (base frame): the rod end on its circle and the S joint pointing at it.
+// Angles are carried as cosine and sine: the trigonometric functions run only for the joint angles
+// that go into q (and for the Newton updates of β).
 struct Sprr2u1Module::LegState {
   // The circle: centre, E axis n̂, and the directions to the projection of s (p̂) and n̂ × p̂ (q̂).
-  Vector3 c, n, p_hat, q_hat;
-  // The rod end at angle β from p̂: radial m̂, tangent t, revolute axis τ; d_i and the stroke.
-  double beta = 0.0;
-  Vector3 m, t, tau, k;
+  V3 c, n, p_hat, q_hat;
+  // The rod end at angle β from p̂ (cos β, sin β): radial m̂, tangent t, revolute axis τ, the rod
+  // k − s; d_i and the stroke.
+  double cos_beta = 1.0, sin_beta = 0.0;
+  V3 m, t, tau, k, rod;
   double length = 0.0, stroke = 0.0;
-  // The S joint and the rod: angles, world axes w1, w2 (revolutes), w3 (rod), the leg Jacobian
+  // The S joint: b_j = atan2(sin_b[j], cos_b[j]) (unnormalised: the arguments of angleAbout).
+  double sin_b[2] = {0.0, 0.0}, cos_b[2] = {1.0, 1.0};
+  // The rod: world axes w1, w2 (revolutes), w3 (rod), the inverse of the leg Jacobian
   // J = [w1 × (k − s), w2 × (k − s), w3] at the rod end, and J⁻¹ (r t) (the leg rates for a unit
   // E rate).
-  double b1 = 0.0, b2 = 0.0;
-  Vector3 w1, w2, w3, x_E;
-  Eigen::PartialPivLU<Matrix3> lu;
-  // Sensitivity of the rod-end condition w3·τ = 0 to the E angle (0 at the workspace edge).
-  double den = 0.0;
+  V3 w1, w2, w3, x_E;
+  M3 J_inv;
+  // g = w3 × τ: a rotation ω of the rod changes w3·τ by ω·g (at fixed τ), a rotation ω of E by
+  // −ω·g; h1, h2 = (w1, w2)·g.
+  V3 g;
+  double h1 = 0.0, h2 = 0.0;
+  // Sensitivity of the rod-end condition w3·τ = 0 to the E angle (0 at the workspace edge), and
+  // its inverse.
+  double den = 0.0, inv_den = 0.0;
+
+  /// The E rate ė and the leg rates x = (ḃ1, ḃ2, ḋ) for the foot twist V_F.
+  void rates(const Twist& V_F, double& e_dot, V3& x) const {
+    // k̇ = J ẋ_leg must equal the velocity of the E-link point k, which is v_F(k) + ė r t, and
+    // the rod must stay perpendicular to τ: (ω_rod × w3)·τ + w3·(ω_E × τ) = 0. Both are linear
+    // in ė.
+    const V3 x_F = J_inv * pointVelocity(V_F, k);
+    const double num = x_F.x * h1 + x_F.y * h2 - dot(V_F.w, g);
+    e_dot = -num * inv_den;
+    x = x_F + e_dot * x_E;
+  }
+
+  /// Moves the rod end by the small angle δ along its circle to first order, the leg with it
+  /// (rates x_E): exact to O(δ²) and to δ times the change of x_E since it was computed.
+  void advance(double delta, double r) {
+    const V3 rt = r * t;
+    const double c = 1.0 - 0.5 * delta * delta;
+    const double cb = cos_beta * c - sin_beta * delta;
+    sin_beta = sin_beta * c + cos_beta * delta;
+    cos_beta = cb;
+    const V3 m_old = m;
+    m = m + delta * t;
+    t = t - delta * m_old;
+    tau = tau + delta * cross(n, tau);
+    k = k + delta * rt;
+    length += delta * dot(rod, rt) / length;
+    rod = rod + delta * rt;
+    stroke += delta * x_E.z;
+    const double d1 = delta * x_E.x;
+    const double d2 = delta * x_E.y;
+    const double c1 = cos_b[0];
+    const double c2 = cos_b[1];
+    cos_b[0] -= d1 * sin_b[0];
+    sin_b[0] += d1 * c1;
+    cos_b[1] -= d2 * sin_b[1];
+    sin_b[1] += d2 * c2;
+    const V3 w_rod = x_E.x * w1 + x_E.y * w2;
+    w3 = w3 + delta * cross(w_rod, w3);
+    w2 = w2 + d1 * cross(w1, w2);
+  }
 };
 
 Sprr2u1Module::Pose Sprr2u1Module::footPose(const Vector2& y) const {
   Pose f;
-  const Matrix3 R_roll = X_roll_.R * rotation(a_roll_, y[y_roll_]);
-  const Matrix3 R_pitch_joint = R_roll * X_pitch_.R;
-  const Vector3 p_pitch = X_roll_.p + R_roll * X_pitch_.p;
-  f.R = R_pitch_joint * rotation(a_pitch_, y[y_pitch_]);
+  const double roll = y[y_roll_];
+  const double pitch = y[y_pitch_];
+  // The pitch joint frame X_roll.R Rot(a_roll, θ) X_pitch.R, its origin and the pitch axis are
+  // linear in (cos θ, sin θ, 1 − cos θ): Rot(a, θ) = cos θ I + sin θ [a]× + (1 − cos θ) a aᵀ.
+  const double c = std::cos(roll);
+  const double sn = std::sin(roll);
+  const double v = 1.0 - c;
+  const auto mix = [&](const V3& k0, const V3& k1, const V3& k2) { return c * k0 + sn * k1 + v * k2; };
+  const M3 K0(roll_frame_[0]);
+  const M3 K1(roll_frame_[1]);
+  const M3 K2(roll_frame_[2]);
+  const M3 R_pitch_joint(mix(K0.r0, K1.r0, K2.r0), mix(K0.r1, K1.r1, K2.r1), mix(K0.r2, K1.r2, K2.r2));
+  const V3 p_pitch = V3(X_roll_.p) + mix(V3(roll_origin_[0]), V3(roll_origin_[1]), V3(roll_origin_[2]));
+  f.R = R_pitch_joint * rotation(V3(a_pitch_), std::cos(pitch), std::sin(pitch));
   f.p = p_pitch;
-  f.xi_roll = revoluteTwist(X_roll_.R * a_roll_, X_roll_.p);
-  f.xi_pitch = revoluteTwist(R_pitch_joint * a_pitch_, p_pitch);
+  f.xi_roll = {V3(xi_roll_.w), V3(xi_roll_.v)};
+  f.xi_pitch = revoluteTwist(mix(V3(roll_axis_[0]), V3(roll_axis_[1]), V3(roll_axis_[2])), p_pitch);
   return f;
 }
 
-const char* Sprr2u1Module::placeRodEnd(const Leg& leg, double beta, LegState& l) const {
+const char* Sprr2u1Module::placeRodEnd(const Leg& leg, double cos_beta, double sin_beta, LegState& l) const {
   const double tiny = kCollapseTolerance * length_scale_;
-  l.beta = beta;
-  l.m = std::cos(beta) * l.p_hat + std::sin(beta) * l.q_hat;
-  l.t = l.n.cross(l.m);
+  l.cos_beta = cos_beta;
+  l.sin_beta = sin_beta;
+  l.m = cos_beta * l.p_hat + sin_beta * l.q_hat;
+  l.t = cross(l.n, l.m);
   l.tau = leg.tau[0] * l.n + leg.tau[1] * l.m + leg.tau[2] * l.t;
   l.k = l.c + leg.r * l.m;
-  l.length = (l.k - leg.s).norm();
+  l.rod = l.k - V3(leg.s);
+  const double length2 = dot(l.rod, l.rod);
+  l.length = std::sqrt(length2);
   // The stroke from ‖o + d a‖ = d_i.
-  const double oa = leg.o.dot(leg.a);
-  const double disc = oa * oa - leg.o.squaredNorm() + l.length * l.length;
+  const double disc = leg.disc0 + length2;
   if (!(disc > tiny * tiny)) return "the rod is too short to reach the offset link";
-  l.stroke = -oa + leg.stroke_sign * std::sqrt(disc);
+  l.stroke = -leg.oa + leg.stroke_sign * std::sqrt(disc);
   return nullptr;
 }
 
 const char* Sprr2u1Module::pointRod(const Leg& leg, LegState& l) {
-  const Vector3 rod = l.k - leg.s;
-  const Vector3 a2 = leg.R12 * leg.a2;  // B_i2 axis in the B_i1 link
-  const Vector3 rod_end = leg.R12 * (leg.o + l.stroke * leg.a);
-  if (!pointAlong(leg.a1, a2, rod_end, leg.R1.transpose() * rod, leg.u_branch, l.b1, l.b2)) {
+  // detail::pointAlong (Paden–Kahan subproblem 2) in the base frame: Rot(w1, b1) Rot(a2, b2)
+  // rod_end = rod with a2 and rod_end the B_i2 axis and the rod end at b1 = b2 = 0 (the same
+  // angles as in the joint frames). z = Rot(a2, b2) rod_end = Rot(w1, −b1) rod keeps the
+  // components u2 of rod_end along a2 and u1 of the rod along w1, so the atan2 arguments of
+  // b1 = angleAbout(w1, z, rod) and b2 = angleAbout(a2, rod_end, z) have the lengths ‖rod‖² − u1²
+  // and ‖rod_end‖² − u2² (‖rod_end‖ = ‖rod‖ = d_i): their cosines and sines need no square root,
+  // and the angles themselves are left to the caller (atan2 only for q).
+  const V3 w1(leg.w1);
+  const V3 a2(leg.a2_0);
+  const V3 a_rod(leg.a_0);
+  const V3& v = l.rod;
+  const V3 rod_end = V3(leg.o_0) + l.stroke * a_rod;
+  const double ll = dot(rod_end, rod_end);
+  const double u1 = dot(w1, v);
+  const double u2 = dot(a2, rod_end);
+  const double alpha = (u1 - leg.c12 * u2) * leg.inv_ww12;
+  const double beta = (u2 - leg.c12 * u1) * leg.inv_ww12;
+  double gamma2 = (ll - alpha * alpha - beta * beta - 2.0 * alpha * beta * leg.c12) * leg.inv_ww12;
+  if (gamma2 < -detail::kPointAlongTolerance * ll || !std::isfinite(gamma2)) {
     return "the S joint cannot point the rod at the offset link";
   }
-  const Matrix3 R_b1 = leg.R1 * rotation(leg.a1, l.b1);
-  l.w1 = leg.R1 * leg.a1;
-  l.w2 = R_b1 * a2;
-  l.w3 = R_b1 * rotation(a2, l.b2) * leg.R12 * leg.a;
-  Matrix3 J;
-  J << l.w1.cross(rod), l.w2.cross(rod), l.w3;
-  l.lu.compute(J);
-  if (!(std::abs(l.lu.determinant()) > kCollapseTolerance * rod.squaredNorm())) {
-    return "the rod is aligned with the first axis of its S joint (singular S joint)";
-  }
-  l.x_E = l.lu.solve(leg.r * l.t);
-  const Vector3 g = l.w3.cross(l.tau);
-  l.den = l.x_E[0] * l.w1.dot(g) + l.x_E[1] * l.w2.dot(g) + l.w3.dot(l.n.cross(l.tau));
-  if (!(std::abs(l.den) > kCollapseTolerance)) {
-    return "the rod is tangent to the offset link's circle (edge of the workspace)";
-  }
+  const double inv_h1 = 1.0 / (dot(v, v) - u1 * u1);
+  const double inv_h2 = 1.0 / (ll - u2 * u2);
+  gamma2 = std::max(gamma2, 0.0);
+  const V3 z = alpha * w1 + beta * a2 + (leg.u_branch * std::sqrt(gamma2)) * V3(leg.w12);
+  // (a2·z = u2 and w1·z = u1: the last terms of angleAbout's cosine argument.)
+  l.sin_b[1] = dot(a2, cross(rod_end, z));
+  l.cos_b[1] = dot(rod_end, z) - u2 * u2;
+  l.sin_b[0] = dot(w1, cross(z, v));
+  l.cos_b[0] = dot(z, v) - u1 * u1;
+  const double c1 = l.cos_b[0] * inv_h1;
+  const double s1 = l.sin_b[0] * inv_h1;
+  const double c2 = l.cos_b[1] * inv_h2;
+  const double s2 = l.sin_b[1] * inv_h2;
+  l.w1 = w1;
+  l.w2 = rotate(w1, c1, s1, a2);
+  // Rot(a2, b2) a_rod (Rodrigues with the constants a2 × a_rod, a2·a_rod), turned by Rot(w1, b1).
+  const V3 a_rod2 = c2 * a_rod + s2 * V3(leg.a2_x_a_0) + ((1.0 - c2) * leg.a2_a_0) * a2;
+  l.w3 = rotate(w1, c1, s1, a_rod2);
   return nullptr;
 }
 
-const char* Sprr2u1Module::solveLeg(const Leg& leg, const Pose& foot, LegState& l) const {
-  const double tiny = kCollapseTolerance * length_scale_;
-  l.c = foot.R * leg.c + foot.p;
-  l.n = foot.R * leg.n;
-  // Book eqs. 4.1–4.3: δ = s − c split along n̂ (w) and in the circle's plane (ρ p̂).
-  const Vector3 delta = leg.s - l.c;
-  const double w = l.n.dot(delta);
-  const Vector3 delta_p = delta - w * l.n;
-  const double rho = delta_p.norm();
-  if (!(rho > tiny)) return "the shank point lies on the axis of the foot-side revolute";
-  l.p_hat = delta_p / rho;
-  l.q_hat = l.n.cross(l.p_hat);
-  // τ·(s − k) = 0 with k = c + r (cos β p̂ + sin β q̂): ρ (τ_m cos β − τ_t sin β) = τ_m r − τ_n w.
-  const double chi = (leg.tau[1] * leg.r - leg.tau[0] * w) / (rho * leg.tau_plane);
-  if (!(std::abs(chi) < 1.0)) return "the rod cannot stay perpendicular to the revolute at its end";
-  if (const char* why = placeRodEnd(leg, leg.beta_branch * std::acos(chi) - leg.tau_phase, l)) return why;
-  if (const char* why = pointRod(leg, l)) return why;
-  if (leg.rod_through_s) return nullptr;
-  // The rod axis misses s: Newton on w3·τ = 0 from the closed form (its error is the tilt).
-  for (int it = 0; it < 8; ++it) {
-    // f is the cosine between two unit vectors: 1e-14 is its rounding floor, where Newton's
-    // quadratic convergence stops paying (1e-15 is never reached, costing all 8 iterations).
-    const double f = l.w3.dot(l.tau);
-    if (std::abs(f) <= 1e-14) return nullptr;
-    if (const char* why = placeRodEnd(leg, l.beta - f / l.den, l)) return why;
-    if (const char* why = pointRod(leg, l)) return why;
+const char* Sprr2u1Module::legJacobian(const Leg& leg, LegState& l) {
+  // J⁻¹ by its adjugate: the rows are the cross products of J's columns over det J; with
+  // J = [w1 × ρ, w2 × ρ, w3] (ρ = k − s), σ = ρ·w3 and μ = (w1 × w2)·ρ these are
+  // (w2 × ρ) × w3 = (w2·w3) ρ − σ w2, w3 × (w1 × ρ) = σ w1 − (w1·w3) ρ, (w1 × ρ) × (w2 × ρ) = μ ρ,
+  // and det J = σ μ.
+  const V3& rho = l.rod;
+  const double sigma = dot(rho, l.w3);
+  const double mu = dot(cross(l.w1, l.w2), rho);
+  const double det = sigma * mu;
+  if (!(std::abs(det) > kCollapseTolerance * dot(rho, rho))) {
+    return "the rod is aligned with the first axis of its S joint (singular S joint)";
   }
-  return std::abs(l.w3.dot(l.tau)) <= 1e-13 ? nullptr : "the rod-end condition did not converge";
+  const double inv_det = 1.0 / det;
+  const double inv_sigma = 1.0 / sigma;
+  l.J_inv = {(inv_det * dot(l.w2, l.w3)) * rho - (inv_det * sigma) * l.w2,
+             (inv_det * sigma) * l.w1 - (inv_det * dot(l.w1, l.w3)) * rho, inv_sigma * rho};
+  l.x_E = l.J_inv * (leg.r * l.t);
+  l.g = cross(l.w3, l.tau);
+  l.h1 = dot(l.w1, l.g);
+  l.h2 = dot(l.w2, l.g);
+  l.den = l.x_E.x * l.h1 + l.x_E.y * l.h2 - dot(l.n, l.g);
+  if (!(std::abs(l.den) > kCollapseTolerance)) {
+    return "the rod is tangent to the offset link's circle (edge of the workspace)";
+  }
+  l.inv_den = 1.0 / l.den;
+  return nullptr;
 }
 
-void Sprr2u1Module::legRates(const LegState& l, const Motion& V_F, double& e_dot, Vector3& x) {
-  // k̇ = J ẋ_leg must equal the velocity of the E-link point k, which is v_F(k) + ė r t, and the
-  // rod must stay perpendicular to τ: (ω_rod × w3)·τ + w3·(ω_E × τ) = 0. Both are linear in ė.
-  const Vector3 x_F = l.lu.solve(pointVelocity(V_F, l.k));
-  const Vector3 g = l.w3.cross(l.tau);
-  const double num = x_F[0] * l.w1.dot(g) + x_F[1] * l.w2.dot(g) + l.w3.dot(V_F.w.cross(l.tau));
-  e_dot = -num / l.den;
-  x = x_F + e_dot * l.x_E;
+const char* Sprr2u1Module::placeCircle(const Leg& leg, const Pose& foot, LegState& l) const {
+  const double tiny = kCollapseTolerance * length_scale_;
+  l.c = foot.R * V3(leg.c) + foot.p;
+  l.n = foot.R * V3(leg.n);
+  // Book eqs. 4.1–4.3: δ = s − c split along n̂ (w) and in the circle's plane (ρ p̂).
+  const V3 delta = V3(leg.s) - l.c;
+  const double w = dot(l.n, delta);
+  const V3 delta_p = delta - w * l.n;
+  const double rho = std::sqrt(dot(delta_p, delta_p));
+  if (!(rho > tiny)) return "the shank point lies on the axis of the foot-side revolute";
+  const double inv_rho = 1.0 / rho;
+  l.p_hat = inv_rho * delta_p;
+  l.q_hat = cross(l.n, l.p_hat);
+  // τ·(s − k) = 0 with k = c + r (cos β p̂ + sin β q̂): ρ (τ_m cos β − τ_t sin β) = τ_m r − τ_n w,
+  // β = ±acos χ − φ with φ = atan2(τ_t, τ_m); cos β and sin β without the angles.
+  const double chi = (leg.tau[1] * leg.r - leg.tau[0] * w) * (inv_rho / leg.tau_plane);
+  if (!(std::abs(chi) < 1.0)) return "the rod cannot stay perpendicular to the revolute at its end";
+  const double sin_acos = leg.beta_branch * std::sqrt((1.0 - chi) * (1.0 + chi));
+  return placeRodEnd(leg, chi * leg.tau_cos + sin_acos * leg.tau_sin, sin_acos * leg.tau_cos - chi * leg.tau_sin, l);
+}
+
+const char* Sprr2u1Module::solveLegs(const Pose& foot, std::array<LegState, 2>& l) const {
+  // The legs are independent; solved stage by stage, side by side, so that their (long, latency
+  // bound) chains of square roots and divisions overlap.
+  for (int i = 0; i < 2; ++i) {
+    if (const char* why = placeCircle(legs_[i], foot, l[i])) return why;
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (const char* why = pointRod(legs_[i], l[i])) return why;
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (const char* why = legJacobian(legs_[i], l[i])) return why;
+  }
+  // A rod axis that misses s: Newton on w3·τ = 0 from the closed form (its error is the tilt).
+  // The steps divide by den of the closed form (a chord method), which changes with β by about
+  // the relative size of the step, so J and den are only refreshed where the contraction is poor
+  // (a large tilt), and at the solution for the rates. On the published URDFs f goes
+  // 1.2e-4 → 4.8e-13 → 1e-17: one step solves the leg again, the second (4e-13 rad) moves it by
+  // its rates.
+  bool polish[2] = {!legs_[0].rod_through_s, !legs_[1].rod_through_s};
+  bool fresh[2] = {true, true};  // J and den belong to the current β
+  double f_last[2] = {0.0, 0.0};
+  double moved[2] = {0.0, 0.0};      // β − β at the last legJacobian
+  bool resolve[2] = {false, false};  // the S joint is to be solved at the new β
+  for (int it = 0; it < 8 && (polish[0] || polish[1]); ++it) {
+    for (int i = 0; i < 2; ++i) {
+      if (!polish[i]) continue;
+      LegState& li = l[i];
+      // f is the cosine between two unit vectors: 1e-14 is its rounding floor, where Newton's
+      // quadratic convergence stops paying (1e-15 is never reached, costing all 8 iterations).
+      const double f = dot(li.w3, li.tau);
+      if (std::abs(f) <= 1e-14) {
+        polish[i] = false;
+        continue;
+      }
+      if (!std::isfinite(f)) {
+        // The S joint has collapsed since the last legJacobian, which tells how.
+        if (const char* why = legJacobian(legs_[i], li)) return why;
+        return "the rod-end condition did not converge";
+      }
+      if (!fresh[i] && std::abs(f) > 1e-2 * std::abs(f_last[i])) {
+        if (const char* why = legJacobian(legs_[i], li)) return why;
+        moved[i] = 0.0;
+      }
+      f_last[i] = f;
+      fresh[i] = false;
+      // β ← β − f / den, by the addition theorem; a step so small that the first order is exact
+      // (the second order, and the change of x_E since legJacobian, below 1e-16) moves the leg
+      // by its rates instead of solving it again.
+      const double step = -f * li.inv_den;
+      const bool tiny_step = std::abs(step) * (std::abs(moved[i]) + std::abs(step)) < 1e-16;
+      moved[i] += step;
+      if (tiny_step) {
+        li.advance(step, legs_[i].r);
+        resolve[i] = false;
+        continue;
+      }
+      resolve[i] = true;
+      double cs = 0.0;
+      double sn = 0.0;
+      if (std::abs(step) < 1e-3) {
+        // The polish's steps are of the order of the tilt: Taylor to below rounding (|step|⁵/120,
+        // |step|⁶/720 < 1e-17).
+        const double s2 = step * step;
+        sn = step * (1.0 - s2 * (1.0 / 6.0));
+        cs = 1.0 - s2 * (0.5 - s2 * (1.0 / 24.0));
+      } else {
+        cs = std::cos(step);
+        sn = std::sin(step);
+      }
+      if (const char* why =
+              placeRodEnd(legs_[i], li.cos_beta * cs - li.sin_beta * sn, li.sin_beta * cs + li.cos_beta * sn, li)) {
+        return why;
+      }
+    }
+    for (int i = 0; i < 2; ++i) {
+      if (!polish[i] || !resolve[i]) continue;
+      if (const char* why = pointRod(legs_[i], l[i])) return why;
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (polish[i] && !(std::abs(dot(l[i].w3, l[i].tau)) <= 1e-13)) return "the rod-end condition did not converge";
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (fresh[i]) continue;
+    if (const char* why = legJacobian(legs_[i], l[i])) return why;
+  }
+  return nullptr;
 }
 
 const char* Sprr2u1Module::evaluateActuators(const Vector2& y, Vector2& u, Matrix2* A) const {
   if (!y.allFinite()) return "y is not finite";
   const Pose foot = footPose(y);
+  std::array<LegState, 2> l;
+  if (const char* why = solveLegs(foot, l)) return why;
   for (int i = 0; i < 2; ++i) {
-    LegState l;
-    if (const char* why = solveLeg(legs_[i], foot, l)) return why;
-    u[i] = l.stroke;
+    u[i] = l[i].stroke;
     if (!A) continue;
     for (int j = 0; j < 2; ++j) {
       double e_dot = 0.0;
-      Vector3 x;
-      legRates(l, j == y_roll_ ? foot.xi_roll : foot.xi_pitch, e_dot, x);
-      (*A)(i, j) = x[2];
+      V3 x;
+      l[i].rates(j == y_roll_ ? foot.xi_roll : foot.xi_pitch, e_dot, x);
+      (*A)(i, j) = x.z;
     }
   }
   return nullptr;
@@ -202,15 +527,11 @@ Vector2 Sprr2u1Module::actuated(const Vector2& y) const {
 Vector2 Sprr2u1Module::rodLengths(const Vector2& y) const {
   if (!y.allFinite()) fail("y is not finite");
   const Pose foot = footPose(y);
-  Vector2 d;
-  for (int i = 0; i < 2; ++i) {
-    LegState l;
-    if (const char* why = solveLeg(legs_[i], foot, l)) {
-      fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
-    }
-    d[i] = l.length;
+  std::array<LegState, 2> l;
+  if (const char* why = solveLegs(foot, l)) {
+    fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
   }
-  return d;
+  return {l[0].length, l[1].length};
 }
 
 Matrix2 Sprr2u1Module::actuatorJacobian(const Vector2& y) const {
@@ -301,6 +622,16 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
   X_pitch_ = model.joint_placement[pitch];
   a_roll_ = model.axis[roll];
   a_pitch_ = model.axis[pitch];
+  xi_roll_ = revoluteTwist(X_roll_.R * a_roll_, X_roll_.p);
+  {
+    Matrix3 cross_a;
+    cross_a << 0.0, -a_roll_.z(), a_roll_.y(), a_roll_.z(), 0.0, -a_roll_.x(), -a_roll_.y(), a_roll_.x(), 0.0;
+    const Vector3 ra = X_roll_.R * a_roll_;
+    roll_frame_ = {X_roll_.R * X_pitch_.R, X_roll_.R * cross_a * X_pitch_.R,
+                   ra * (X_pitch_.R.transpose() * a_roll_).transpose()};
+    roll_origin_ = {X_roll_.R * X_pitch_.p, X_roll_.R * a_roll_.cross(X_pitch_.p), a_roll_.dot(X_pitch_.p) * ra};
+    for (int j = 0; j < 3; ++j) roll_axis_[j] = roll_frame_[j] * a_pitch_;
+  }
 
   Data data(model);
   forwardKinematics(model, data, model.neutral());
@@ -391,6 +722,17 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
     const double oa = leg.o.dot(leg.a);
     if (std::abs(oa) < 0.5 * leg.o.norm()) bad("the rod '" + spec.active[i] + "' does not point away from its S joint");
     leg.stroke_sign = oa > 0.0 ? 1.0 : -1.0;
+    leg.oa = oa;
+    leg.disc0 = oa * oa - leg.o.squaredNorm();
+    leg.w1 = leg.R1 * leg.a1;
+    leg.a2_0 = leg.R1 * leg.R12 * leg.a2;
+    leg.a_0 = leg.R1 * leg.R12 * leg.a;
+    leg.o_0 = leg.R1 * leg.R12 * leg.o;
+    leg.w12 = leg.w1.cross(leg.a2_0);
+    leg.a2_x_a_0 = leg.a2_0.cross(leg.a_0);
+    leg.a2_a_0 = leg.a2_0.dot(leg.a_0);
+    leg.c12 = leg.w1.dot(leg.a2_0);
+    leg.inv_ww12 = 1.0 / leg.w12.squaredNorm();
 
     // The rod end k at q = 0 and the foot-side revolute it belongs to: the nearer E joint.
     const Vector3 k0 = data.oMi[act].p;
@@ -429,6 +771,8 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
     leg.tau = Vector3(tau0.dot(n0), tau0.dot(m0), tau0.dot(t0));
     leg.tau_plane = std::hypot(leg.tau[1], leg.tau[2]);
     leg.tau_phase = std::atan2(leg.tau[2], leg.tau[1]);
+    leg.tau_cos = leg.tau[1] / leg.tau_plane;
+    leg.tau_sin = leg.tau[2] / leg.tau_plane;
     leg.rod_through_s = leg.o.cross(leg.a).norm() <= kCollapseTolerance * leg.o.norm();
     // Of the two rod-end solutions of the closed form, the one nearer to q = 0's.
     {
@@ -482,9 +826,9 @@ void Sprr2u1Module::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s)
 void Sprr2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s) const {
   if (!y.allFinite() || !yd.allFinite()) fail("y or ẏ is not finite");
   const Pose foot = footPose(y);
-  const Motion V_F = yd[y_roll_] * foot.xi_roll + yd[y_pitch_] * foot.xi_pitch;
+  const Twist V_F = yd[y_roll_] * foot.xi_roll + yd[y_pitch_] * foot.xi_pitch;
   // The foot's acceleration at ÿ = 0: the pitch screw turns with the roll link.
-  const Motion A_F = (yd[y_roll_] * yd[y_pitch_]) * foot.xi_roll.cross(foot.xi_pitch);
+  const Twist A_F = (yd[y_roll_] * yd[y_pitch_]) * cross(foot.xi_roll, foot.xi_pitch);
 
   // Everything goes into locals first, so that s stays untouched if y is outside the workspace.
   VectorQ q = VectorQ::Zero();
@@ -495,61 +839,70 @@ void Sprr2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s)
   G(i_roll_, y_roll_) = 1.0;
   G(i_pitch_, y_pitch_) = 1.0;
 
-  for (const Leg& leg : legs_) {
-    LegState l;
-    if (const char* why = solveLeg(leg, foot, l)) {
-      fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
-    }
-    // Positions: E turns m₀ onto m̂ on the foot.
-    q[leg.iE] = angleAbout(leg.n, leg.m0, foot.R.transpose() * l.m);
-    q[leg.iB1] = l.b1;
-    q[leg.iB2] = l.b2;
-    q[leg.iAct] = l.stroke;
-
+  std::array<LegState, 2> legs;
+  if (const char* why = solveLegs(foot, legs)) {
+    fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
+  }
+  // Leg by leg, side by side as in solveLegs.
+  for (int i = 0; i < 2; ++i) {
+    const Leg& leg = legs_[i];
+    const LegState& l = legs[i];
     // G, column by column.
+    double e_dot[2];
+    V3 x[2];
     for (int j = 0; j < 2; ++j) {
-      double e_dot = 0.0;
-      Vector3 x;
-      legRates(l, j == y_roll_ ? foot.xi_roll : foot.xi_pitch, e_dot, x);
-      G(leg.iE, j) = e_dot;
-      G(leg.iB1, j) = x[0];
-      G(leg.iB2, j) = x[1];
-      G(leg.iAct, j) = x[2];
+      l.rates(j == y_roll_ ? foot.xi_roll : foot.xi_pitch, e_dot[j], x[j]);
+      G(leg.iE, j) = e_dot[j];
+      G(leg.iB1, j) = x[j].x;
+      G(leg.iB2, j) = x[j].y;
+      G(leg.iAct, j) = x[j].z;
     }
-
     // g = q̈ at ÿ = 0, from the velocity relations differentiated once more: first with ë = 0,
-    // then ë from the rod-end condition (the same sensitivity as for the rates).
-    double e_dot = 0.0;
-    Vector3 x;
-    legRates(l, V_F, e_dot, x);
-    const Motion xi_E = revoluteTwist(l.n, l.c);
-    const Motion V_E = V_F + e_dot * xi_E;
-    const Motion A_E0 = A_F + e_dot * V_F.cross(xi_E);  // the E screw turns with the foot
-    const Vector3 v_k = pointVelocity(V_E, l.k);
-    const Vector3 a_k0 = pointAcceleration(A_E0, V_E, l.k);
-    // The leg: k̈ = J q̈ + (J̇ q̇), J̇ q̇ from the twists of the chain B_i1, B_i2, Act_i.
-    const Motion xi1 = revoluteTwist(l.w1, leg.s);
-    const Motion xi2 = revoluteTwist(l.w2, leg.s);
-    const Motion xi3(Vector3::Zero(), l.w3);
-    const Motion V1 = x[0] * xi1;
-    const Motion V2 = V1 + x[1] * xi2;
-    const Motion V_A = V2 + x[2] * xi3;
-    const Motion bias = x[1] * V1.cross(xi2) + x[2] * V2.cross(xi3);
-    const Vector3 acc0 = l.lu.solve(a_k0 - pointVelocity(bias, l.k) - V_A.w.cross(v_k));
+    // then ë from the rod-end condition (the same sensitivity as for the rates). The rates for
+    // V_F = Σ ẏ_j ξ_j are G ẏ (rates() is linear in the twist).
+    const double e_rate = yd[0] * e_dot[0] + yd[1] * e_dot[1];
+    const V3 rate = yd[0] * x[0] + yd[1] * x[1];
+    // The rod end k on E, which turns at ė about n̂ (fixed in the foot) relative to the foot: at
+    // ë = 0 it moves with the foot's point at k plus r ė t, with the Coriolis and centripetal
+    // terms 2 ė ω_F × (r t) − ė² r m̂, and E's angular acceleration is α_F + ė ω_F × n̂.
+    const V3 rt = leg.r * l.t;
+    const V3 v_Fk = pointVelocity(V_F, l.k);
+    const V3 v_k = v_Fk + e_rate * rt;
+    const V3 a_k0 = A_F.v + cross(A_F.w, l.k) + cross(V_F.w, v_Fk) + (2.0 * e_rate) * cross(V_F.w, rt) -
+                    (e_rate * e_rate * leg.r) * l.m;
+    const V3 w_E = V_F.w + e_rate * l.n;
+    const V3 alpha_E0 = A_F.w + e_rate * cross(V_F.w, l.n);
+    // The leg: k̈ = J q̈ + (J̇ q̇). The chain B_i1, B_i2, Act_i about s: the rod turns with
+    // ω = ḃ1 w1 + ḃ2 w2 and slides at ḋ along w3, so J̇ q̇ = ḃ1 ḃ2 (w1 × w2) × (k − s) +
+    // 2 ḋ ω × w3 + ω × (ω × (k − s)) = ḃ1 ḃ2 (w1 × w2) × (k − s) + ḋ ω × w3 + ω × k̇.
+    const V3 w_rod = rate.x * l.w1 + rate.y * l.w2;
+    const V3 dw_bias = (rate.x * rate.y) * cross(l.w1, l.w2);
+    const V3 w3_dot = cross(w_rod, l.w3);
+    const V3 acc0 = l.J_inv * (a_k0 - rate.z * w3_dot - cross(dw_bias, l.rod) - cross(w_rod, v_k));
     // The rod-end condition w3·τ = 0 twice differentiated (w3 turns with the rod, τ with E).
-    const Vector3 w_rod = V_A.w;
-    const Vector3 w_E = V_E.w;
-    const Vector3 dw_rod0 = acc0[0] * l.w1 + acc0[1] * l.w2 + bias.w;
-    const Vector3 w3_dot = w_rod.cross(l.w3);
-    const Vector3 tau_dot = w_E.cross(l.tau);
-    const double h_dd0 = (dw_rod0.cross(l.w3) + w_rod.cross(w3_dot)).dot(l.tau) + 2.0 * w3_dot.dot(tau_dot) +
-                         l.w3.dot(A_E0.w.cross(l.tau) + w_E.cross(tau_dot));
-    const double e_ddot = -h_dd0 / l.den;
-    const Vector3 acc = acc0 + e_ddot * l.x_E;
+    const V3 dw_rod0 = acc0.x * l.w1 + acc0.y * l.w2 + dw_bias;
+    const V3 tau_dot = cross(w_E, l.tau);
+    const double h_dd0 = dot(dw_rod0 - alpha_E0, l.g) + dot(cross(w_rod, w3_dot), l.tau) + 2.0 * dot(w3_dot, tau_dot) +
+                         dot(l.w3, cross(w_E, tau_dot));
+    const double e_ddot = -h_dd0 * l.inv_den;
+    const V3 acc = acc0 + e_ddot * l.x_E;
     g[leg.iE] = e_ddot;
-    g[leg.iB1] = acc[0];
-    g[leg.iB2] = acc[1];
-    g[leg.iAct] = acc[2];
+    g[leg.iB1] = acc.x;
+    g[leg.iB2] = acc.y;
+    g[leg.iAct] = acc.z;
+  }
+  // Positions: E turns m₀ onto m̂ on the foot (detail::angleAbout); the S angles from their atan2
+  // arguments.
+  for (int i = 0; i < 2; ++i) {
+    const Leg& leg = legs_[i];
+    const LegState& l = legs[i];
+    const V3 n(leg.n);
+    const V3 m0(leg.m0);
+    const V3 m = transposeTimes(foot.R, l.m);
+    q[leg.iE] = angleOf(dot(n, cross(m0, m)), dot(m0, m) - dot(n, m0) * dot(n, m));
+    q[leg.iB1] = angleOf(l.sin_b[0], l.cos_b[0]);
+    q[leg.iB2] = angleOf(l.sin_b[1], l.cos_b[1]);
+    q[leg.iAct] = l.stroke;
   }
 
   s.y = y;

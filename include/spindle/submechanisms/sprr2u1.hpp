@@ -74,6 +74,16 @@ class Sprr2u1Module final : public Submechanism {
     bool rod_through_s = true;  ///< the prismatic line passes through s_i (β_i needs no polish)
     double stroke_sign = 1.0;   ///< root of ‖o + d a‖ = d_i that gives d = 0 at q = 0
     double u_branch = 1.0;      ///< which of the two B_i1/B_i2 solutions holds q = 0
+    // Derived from the above for the closure.
+    double tau_cos = 0.0, tau_sin = 1.0;  ///< cos and sin of tau_phase
+    double oa = 0.0;                      ///< o·a [m]
+    double disc0 = 0.0;                   ///< (o·a)² − ‖o‖² [m²]
+    Vector3 w1;                           ///< B_i1 axis in the base frame
+    Vector3 a2_0, a_0, o_0;               ///< B_i2 axis, prismatic axis, o in the base frame at b1 = b2 = 0
+    Vector3 w12;                          ///< w1 × a2_0
+    Vector3 a2_x_a_0;                     ///< a2_0 × a_0
+    double a2_a_0 = 0.0;                  ///< a2_0·a_0
+    double c12 = 0.0, inv_ww12 = 1.0;     ///< w1·a2_0, 1 / ‖w12‖²
     ///@{
     int iE = -1, iB1 = -1, iB2 = -1, iAct = -1;  ///< module coordinates (indices into q) of E_i, B_i1, B_i2, Act_i
     ///@}
@@ -117,14 +127,16 @@ class Sprr2u1Module final : public Submechanism {
   struct LegState;
   Pose footPose(const Eigen::Vector2d& y) const;
   // Each returns nullptr, or why y is outside the workspace.
-  /// Places the rod end at angle β on its circle; the stroke from its distance to s.
-  const char* placeRodEnd(const Leg& leg, double beta, LegState& l) const;
-  /// B_i1, B_i2 pointing the rod at the rod end, the leg's axes and Jacobian.
+  /// Places the rod end at angle β (cos β, sin β) on its circle; the stroke from its distance to s.
+  const char* placeRodEnd(const Leg& leg, double cos_beta, double sin_beta, LegState& l) const;
+  /// B_i1, B_i2 pointing the rod at the rod end and the leg's axes.
   static const char* pointRod(const Leg& leg, LegState& l);
-  /// The whole leg for the foot pose: closed-form β, then the S joint (and the polish).
-  const char* solveLeg(const Leg& leg, const Pose& foot, LegState& l) const;
-  /// The E rate and the leg rates (ḃ1, ḃ2, ḋ) for the foot twist V_F.
-  static void legRates(const LegState& l, const Motion& V_F, double& e_dot, Vector3& x);
+  /// The leg Jacobian's inverse and the sensitivity of the rod-end condition.
+  static const char* legJacobian(const Leg& leg, LegState& l);
+  /// The circle of the rod end for the foot pose and the rod end at the closed-form β.
+  const char* placeCircle(const Leg& leg, const Pose& foot, LegState& l) const;
+  /// Both legs for the foot pose: closed-form β, then the S joint (and the polish).
+  const char* solveLegs(const Pose& foot, std::array<LegState, 2>& l) const;
   /// u (and A = ∂u/∂y if asked) for y; nullptr, or why y is outside the workspace.
   const char* evaluateActuators(const Eigen::Vector2d& y, Eigen::Vector2d& u, Eigen::Matrix2d* A) const;
   /// Newton from y with at most max_iterations steps; nullptr, or why it did not converge.
@@ -138,6 +150,11 @@ class Sprr2u1Module final : public Submechanism {
   // roll link) and their axes in the joint frames.
   SE3 X_roll_, X_pitch_;
   Vector3 a_roll_, a_pitch_;
+  Motion xi_roll_;  ///< unit twist of the roll joint (base frame)
+  /// The pitch joint frame, its origin relative to the roll joint's and the pitch axis in the
+  /// base frame are [0] cos θ + [1] sin θ + [2] (1 − cos θ) of the roll angle θ.
+  std::array<Matrix3, 3> roll_frame_;
+  std::array<Vector3, 3> roll_origin_, roll_axis_;
   int i_roll_ = 0, i_pitch_ = 1;  ///< module coordinates
   int y_roll_ = 0, y_pitch_ = 1;  ///< positions in y (spec.independent order)
   std::array<Leg, 2> legs_;
