@@ -10,7 +10,6 @@
 # arguments only those files are checked.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-root=$(pwd)
 start=$(date +%s)
 
 tidy=$(command -v clang-tidy-14 || command -v clang-tidy || true)
@@ -51,20 +50,30 @@ fi
 # The compile commands are g++'s: clang must not fail on g++-only warning flags, and the
 # compiler warnings it does know (clang-diagnostic-*) count as findings like the checks.
 extra=(--extra-arg=-Wno-unknown-warning-option --extra-arg=-Wno-unused-command-line-argument)
+# Eigen's product and solve temporaries (ei_declare_aligned_stack_constructed_variable) take
+# alloca below EIGEN_STACK_ALLOCATION_LIMIT and aligned_malloc above it, and evaluate the
+# caller's buffer pointer twice; on the malloc branch the analyzer lets the two evaluations
+# disagree (null, then not), an infeasible path on which it reports leaks and garbage reads in
+# Eigen's headers. With the limit at the largest size_t it analyses the alloca branch only; the
+# analysed spindle code is the same, and the build itself keeps Eigen's default.
+extra+=("--extra-arg=-DEIGEN_STACK_ALLOCATION_LIMIT=(~0UL)")
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 
 echo "tidy: $("$tidy" --version | grep -o 'version [0-9.]*'), ${#files[@]} files, build dir $build_dir"
 status=0
 # One clang-tidy per file, two at a time; each file's output is printed in one piece.
+# sh -c gets: the clang-tidy binary ($0), the build dir ($1), the extra arguments, the file (last).
 printf '%s\0' "${files[@]}" |
-  xargs -0 -n1 -P2 sh -c 'out=$("$0" -p "$1" --quiet "$2" "$3" "$4" 2>&1); rc=$?; printf "%s\n" "$out"; exit $((rc ? 1 : 0))' \
+  xargs -0 -n1 -P2 sh -c 'b=$1; shift; out=$("$0" -p "$b" --quiet "$@" 2>&1); rc=$?; printf "%s\n" "$out"; exit $((rc ? 1 : 0))' \
     "$tidy" "$build_dir" "${extra[@]}" > "$log" || status=1
 # Drop the "N warnings generated." chatter of suppressed (non-project) diagnostics.
 grep -v -E '^[0-9]+ warnings? (and [0-9]+ errors? )?generated\.$|^$' "$log" || true
 
-# A finding in a header is reported once per file that includes it: count distinct ones.
-findings=$({ grep -E '^'"$root"'/[^ ]+:[0-9]+:[0-9]+: (warning|error): ' "$log" || true; } | sort -u | wc -l)
+# A finding in a header is reported once per file that includes it: count distinct ones. Those
+# located in a system header (an analyzer path from spindle's code into Eigen) fail the run as
+# well, so they are counted too.
+findings=$({ grep -E '^/[^ ]+:[0-9]+:[0-9]+: (warning|error): ' "$log" || true; } | sort -u | wc -l)
 echo "tidy: $findings findings in ${#files[@]} files, $(( $(date +%s) - start )) s"
 if ((status)) || ((findings)); then
   exit 1

@@ -106,8 +106,9 @@ void checkTangent(const Model& model, ConstVectorRef v, const char* what) {
         "has " + std::to_string(v.size()) + " entries, model '" + model.name + "' needs " + std::to_string(model.nv));
   }
   for (int k = 0; k < model.nv; ++k) {
-    if (!std::isfinite(v[k]))
+    if (!std::isfinite(v[k])) {
       throw NumericalError("", std::string(what) + "[" + std::to_string(k) + "]", "is not finite");
+    }
   }
 }
 

@@ -14,26 +14,26 @@ namespace spindle {
 namespace {
 
 // G_u,i⁻¹ (or, for redundant actuation p > m, the pseudo-inverse (G_uᵀG_u)⁻¹G_uᵀ) of every
-// actuated module into hd.Gu_solve, rejecting actuation singularities.
-void factorActuatorJacobians(const HybridModel& hm, HybridData& hd) {
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
+// actuated module into data.Gu_solve, rejecting actuation singularities.
+void factorActuatorJacobians(const HybridModel& model, HybridData& data) {
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
     if (mod.p() == 0) continue;
-    const MatrixX& Gu = hd.modules[i].Gu;
+    const MatrixX& Gu = data.modules[i].Gu;
     double rc = 0.0;
     if (mod.p() == mod.m()) {
-      rc = detail::invertSmall(Gu, hd.Gu_solve[i], hd.Gu_work[i]);
+      rc = detail::invertSmall(Gu, data.Gu_solve[i], data.Gu_work[i]);
     } else {
-      hd.Gu_normal[i].noalias() = Gu.transpose() * Gu;
-      rc = detail::invertSmall(hd.Gu_normal[i], hd.Gu_normal_inv[i], hd.Gu_work[i]);
-      hd.Gu_solve[i].noalias() = hd.Gu_normal_inv[i] * Gu.transpose();
+      data.Gu_normal[i].noalias() = Gu.transpose() * Gu;
+      rc = detail::invertSmall(data.Gu_normal[i], data.Gu_normal_inv[i], data.Gu_work[i]);
+      data.Gu_solve[i].noalias() = data.Gu_normal_inv[i] * Gu.transpose();
     }
     // A relative condition number cannot see a 1×1 G_u go to zero: also compare G_u⁻¹ with the
     // scale of the module's own G (the lambda's dead centre has G_u → 0 while G stays finite).
-    const double inv_norm = hd.Gu_solve[i].cwiseAbs().colwise().sum().maxCoeff();
-    const double g_scale = std::max(1.0, hd.modules[i].G.cwiseAbs().maxCoeff());
+    const double inv_norm = data.Gu_solve[i].cwiseAbs().colwise().sum().maxCoeff();
+    const double g_scale = std::max(1.0, data.modules[i].G.cwiseAbs().maxCoeff());
     if (!(rc > 1e-12) || !(inv_norm * g_scale * 1e-6 < 1.0)) {
-      throw NumericalError(hm.submechanism_file, "module '" + mod.spec().label() + "'",
+      throw NumericalError(model.submechanism_file, "module '" + mod.spec().label() + "'",
                            "actuator Jacobian G_u is singular (reciprocal condition " + std::to_string(rc) +
                                ", |G_u^-1| = " + std::to_string(inv_norm) +
                                "): the actuators cannot hold or move the mechanism here");
@@ -43,261 +43,266 @@ void factorActuatorJacobians(const HybridModel& hm, HybridData& hd) {
 
 // τ_u,i = G_u,i⁻ᵀ τ_y,i; for redundant actuation the minimum-norm forces G_u (G_uᵀG_u)⁻¹ τ_y
 // (the pseudo-inverse of the book's footnote to eq. 7.39).
-void actuatorForces(const HybridModel& hm, HybridData& hd) {
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
+void actuatorForces(const HybridModel& model, HybridData& data) {
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
     if (mod.p() == 0) continue;
-    hd.tau_u.segment(hm.u_offset[i], mod.p()).noalias() =
-        hd.Gu_solve[i].transpose() * hd.tau_y.segment(hm.yd_offset[i], mod.m());
+    data.tau_u.segment(model.u_offset[i], mod.p()).noalias() =
+        data.Gu_solve[i].transpose() * data.tau_y.segment(model.yd_offset[i], mod.m());
   }
 }
 
 // X ← X G_u,i⁻¹ for a block X with m_i columns, through the preallocated workspace.
 template <typename Block>
-void rightSolveGu(HybridData& hd, int i, int mi, Block&& X) {
-  auto b = hd.W1.topLeftCorner(X.rows(), mi);
-  b.noalias() = X * hd.Gu_solve[i];
+void rightSolveGu(HybridData& data, int i, int mi, Block&& X) {
+  auto b = data.W1.topLeftCorner(X.rows(), mi);
+  b.noalias() = X * data.Gu_solve[i];
   X = b;
 }
 
 // ẏ_i = G_u,i⁻¹ x for an actuated module (x has p entries; least squares if p > m).
 template <typename X, typename Y>
-void solveActuated(HybridData& hd, int i, const X& x, Y&& out) {
-  out.noalias() = hd.Gu_solve[i] * x;
+void solveActuated(HybridData& data, int i, const X& x, Y&& out) {
+  out.noalias() = data.Gu_solve[i] * x;
 }
 
-void closeLoops(const HybridModel& hm, HybridData& hd, ConstVectorRef y, ConstVectorRef yd) {
-  if (y.size() != hm.nqy || yd.size() != hm.m) {
-    throw Error(hm.submechanism_file, "y/ẏ",
-                "expected " + std::to_string(hm.nqy) + " positions and " + std::to_string(hm.m) + " velocities");
+void closeLoops(const HybridModel& model, HybridData& data, ConstVectorRef y, ConstVectorRef yd) {
+  if (y.size() != model.nqy || yd.size() != model.m) {
+    throw Error(model.submechanism_file, "y/ẏ",
+                "expected " + std::to_string(model.nqy) + " positions and " + std::to_string(model.m) + " velocities");
   }
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
-    ModuleState& s = hd.modules[i];
-    mod.closure(y.segment(hm.y_offset[i], mod.nqy()), yd.segment(hm.yd_offset[i], mod.m()), s);
-    hd.q.segment(hm.q_offset[i], mod.nq()) = s.q;
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
+    ModuleState& s = data.modules[i];
+    mod.closure(y.segment(model.y_offset[i], mod.nqy()), yd.segment(model.yd_offset[i], mod.m()), s);
+    data.q.segment(model.q_offset[i], mod.nq()) = s.q;
   }
-  hd.y = y;
-  hd.yd = yd;
+  data.y = y;
+  data.yd = yd;
 }
 
 // q̇ = G ẏ, q̈ = G ÿ + g, u = Q q and derivatives, block by block.
-void propagate(const HybridModel& hm, HybridData& hd, ConstVectorRef ydd) {
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
-    const ModuleState& s = hd.modules[i];
-    const auto ydi = hd.yd.segment(hm.yd_offset[i], mod.m());
-    const auto yddi = ydd.segment(hm.yd_offset[i], mod.m());
-    auto qd = hd.qd.segment(hm.v_offset[i], mod.n());
-    auto qdd = hd.qdd.segment(hm.v_offset[i], mod.n());
+void propagate(const HybridModel& model, HybridData& data, ConstVectorRef ydd) {
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
+    const ModuleState& s = data.modules[i];
+    const auto ydi = data.yd.segment(model.yd_offset[i], mod.m());
+    const auto yddi = ydd.segment(model.yd_offset[i], mod.m());
+    auto qd = data.qd.segment(model.v_offset[i], mod.n());
+    auto qdd = data.qdd.segment(model.v_offset[i], mod.n());
     qd.noalias() = s.G * ydi;
     qdd.noalias() = s.G * yddi;
     qdd += s.g;
     for (int r = 0; r < mod.p(); ++r) {
       const int a = mod.activeIndex()[r];
-      hd.u[hm.u_offset[i] + r] = s.q[a];
-      hd.ud[hm.u_offset[i] + r] = qd[a];
-      hd.udd[hm.u_offset[i] + r] = qdd[a];
+      data.u[model.u_offset[i] + r] = s.q[a];
+      data.ud[model.u_offset[i] + r] = qd[a];
+      data.udd[model.u_offset[i] + r] = qdd[a];
     }
   }
-  hd.ydd = ydd;
+  data.ydd = ydd;
 }
 
 // τ_y = Gᵀ τ block by block.
-void projectToIndependent(const HybridModel& hm, HybridData& hd, const VectorX& tau, VectorX& tau_y) {
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
-    tau_y.segment(hm.yd_offset[i], mod.m()).noalias() =
-        hd.modules[i].G.transpose() * tau.segment(hm.v_offset[i], mod.n());
+void projectToIndependent(const HybridModel& model, HybridData& data, const VectorX& tau, VectorX& tau_y) {
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
+    tau_y.segment(model.yd_offset[i], mod.m()).noalias() =
+        data.modules[i].G.transpose() * tau.segment(model.v_offset[i], mod.n());
   }
 }
 
 // H_y = Gᵀ M G from data.tree.M, using only the blocks of G.
-void assembleHy(const HybridModel& hm, HybridData& hd) {
-  const MatrixX& M = hd.tree.M;
-  for (int j = 0; j < hm.moduleCount(); ++j) {
-    const Submechanism& mj = *hm.modules[j];
-    hd.MG.middleCols(hm.yd_offset[j], mj.m()).noalias() = M.middleCols(hm.v_offset[j], mj.n()) * hd.modules[j].G;
+void assembleHy(const HybridModel& model, HybridData& data) {
+  const MatrixX& M = data.tree.M;
+  for (int j = 0; j < model.moduleCount(); ++j) {
+    const Submechanism& mj = *model.modules[j];
+    data.MG.middleCols(model.yd_offset[j], mj.m()).noalias() =
+        M.middleCols(model.v_offset[j], mj.n()) * data.modules[j].G;
   }
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mi = *hm.modules[i];
-    hd.Hy.middleRows(hm.yd_offset[i], mi.m()).noalias() =
-        hd.modules[i].G.transpose() * hd.MG.middleRows(hm.v_offset[i], mi.n());
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mi = *model.modules[i];
+    data.Hy.middleRows(model.yd_offset[i], mi.m()).noalias() =
+        data.modules[i].G.transpose() * data.MG.middleRows(model.v_offset[i], mi.n());
   }
 }
 
-void solveForwardDynamics(const HybridModel& hm, HybridData& hd, ConstVectorRef y, ConstVectorRef yd,
+void solveForwardDynamics(const HybridModel& model, HybridData& data, ConstVectorRef y, ConstVectorRef yd,
                           const ExternalForces* f_ext) {
-  closeLoops(hm, hd, y, yd);
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
-    hd.qd.segment(hm.v_offset[i], mod.n()).noalias() = hd.modules[i].G * yd.segment(hm.yd_offset[i], mod.m());
-    hd.qdd.segment(hm.v_offset[i], mod.n()) = hd.modules[i].g;  // q̈ at ÿ = 0
+  closeLoops(model, data, y, yd);
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
+    data.qd.segment(model.v_offset[i], mod.n()).noalias() = data.modules[i].G * yd.segment(model.yd_offset[i], mod.m());
+    data.qdd.segment(model.v_offset[i], mod.n()) = data.modules[i].g;  // q̈ at ÿ = 0
   }
-  crba(hm.tree, hd.tree, hd.q);
-  assembleHy(hm, hd);
+  crba(model.tree, data.tree, data.q);
+  assembleHy(model, data);
   // RNEA at ÿ = 0 gives C q̇ + g(q) + M g − Jᵀ W_ext in one pass.
-  hd.tmp_n = rnea(hm.tree, hd.tree, hd.q, hd.qd, hd.qdd, f_ext);
-  projectToIndependent(hm, hd, hd.tmp_n, hd.bias_y);
-  hd.Hy_llt.compute(hd.Hy);
-  if (hd.Hy_llt.info() != Eigen::Success) {
-    throw NumericalError(hm.submechanism_file, "forward dynamics",
+  data.tmp_n = rnea(model.tree, data.tree, data.q, data.qd, data.qdd, f_ext);
+  projectToIndependent(model, data, data.tmp_n, data.bias_y);
+  data.Hy_llt.compute(data.Hy);
+  if (data.Hy_llt.info() != Eigen::Success) {
+    throw NumericalError(model.submechanism_file, "forward dynamics",
                          "the independent-joint mass matrix GᵀMG is not positive definite");
   }
-  hd.rhs = hd.tau_y - hd.bias_y;
-  hd.Hy_llt.solveInPlace(hd.rhs);
-  propagate(hm, hd, hd.rhs);
+  data.rhs = data.tau_y - data.bias_y;
+  data.Hy_llt.solveInPlace(data.rhs);
+  propagate(model, data, data.rhs);
 }
 
 }  // namespace
 
-void systemState(const HybridModel& hm, HybridData& hd, ConstVectorRef y, ConstVectorRef yd, ConstVectorRef ydd) {
-  closeLoops(hm, hd, y, yd);
-  propagate(hm, hd, ydd);
+void systemState(const HybridModel& model, HybridData& data, ConstVectorRef y, ConstVectorRef yd, ConstVectorRef ydd) {
+  closeLoops(model, data, y, yd);
+  propagate(model, data, ydd);
 }
 
-void forwardSystemState(const HybridModel& hm, HybridData& hd, ConstVectorRef u, ConstVectorRef ud,
+void forwardSystemState(const HybridModel& model, HybridData& data, ConstVectorRef u, ConstVectorRef ud,
                         ConstVectorRef udd) {
-  if (u.size() != hm.p || ud.size() != hm.p || udd.size() != hm.p) {
-    throw Error(hm.submechanism_file, "u", "expected " + std::to_string(hm.p) + " actuator values");
+  if (u.size() != model.p || ud.size() != model.p || udd.size() != model.p) {
+    throw Error(model.submechanism_file, "u", "expected " + std::to_string(model.p) + " actuator values");
   }
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
     if (mod.p() == 0) continue;
-    ModuleState& s = hd.modules[i];
-    mod.independentFromActuated(u.segment(hm.u_offset[i], mod.p()), s);
-    hd.y.segment(hm.y_offset[i], mod.nqy()) = s.y;
+    ModuleState& s = data.modules[i];
+    mod.independentFromActuated(u.segment(model.u_offset[i], mod.p()), s);
+    data.y.segment(model.y_offset[i], mod.nqy()) = s.y;
   }
-  factorActuatorJacobians(hm, hd);
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
+  factorActuatorJacobians(model, data);
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
     if (mod.p() == 0) continue;
-    solveActuated(hd, i, ud.segment(hm.u_offset[i], mod.p()), hd.yd.segment(hm.yd_offset[i], mod.m()));
+    solveActuated(data, i, ud.segment(model.u_offset[i], mod.p()), data.yd.segment(model.yd_offset[i], mod.m()));
   }
   // g depends on ẏ: close once more with the velocities, then ÿ = G_u⁻¹ (ü − Q g).
-  closeLoops(hm, hd, hd.y, hd.yd);
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
+  closeLoops(model, data, data.y, data.yd);
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
     if (mod.p() == 0) continue;
-    auto r = hd.tmp_p.head(mod.p());
-    for (int k = 0; k < mod.p(); ++k) r[k] = udd[hm.u_offset[i] + k] - hd.modules[i].g[mod.activeIndex()[k]];
-    solveActuated(hd, i, r, hd.ydd.segment(hm.yd_offset[i], mod.m()));
+    auto r = data.tmp_p.head(mod.p());
+    for (int k = 0; k < mod.p(); ++k) r[k] = udd[model.u_offset[i] + k] - data.modules[i].g[mod.activeIndex()[k]];
+    solveActuated(data, i, r, data.ydd.segment(model.yd_offset[i], mod.m()));
   }
-  hd.rhs = hd.ydd;
-  propagate(hm, hd, hd.rhs);
+  data.rhs = data.ydd;
+  propagate(model, data, data.rhs);
 }
 
-void inverseDynamics(const HybridModel& hm, HybridData& hd, ConstVectorRef y, ConstVectorRef yd, ConstVectorRef ydd,
-                     const ExternalForces* f_ext) {
-  systemState(hm, hd, y, yd, ydd);
-  hd.tau = rnea(hm.tree, hd.tree, hd.q, hd.qd, hd.qdd, f_ext);
-  projectToIndependent(hm, hd, hd.tau, hd.tau_y);
-  factorActuatorJacobians(hm, hd);
-  actuatorForces(hm, hd);
+void inverseDynamics(const HybridModel& model, HybridData& data, ConstVectorRef y, ConstVectorRef yd,
+                     ConstVectorRef ydd, const ExternalForces* f_ext) {
+  systemState(model, data, y, yd, ydd);
+  data.tau = rnea(model.tree, data.tree, data.q, data.qd, data.qdd, f_ext);
+  projectToIndependent(model, data, data.tau, data.tau_y);
+  factorActuatorJacobians(model, data);
+  actuatorForces(model, data);
 }
 
-void actuatorForcesFromIndependent(const HybridModel& hm, HybridData& hd, ConstVectorRef tau_y) {
-  hd.tau_y = tau_y;
-  factorActuatorJacobians(hm, hd);
-  actuatorForces(hm, hd);
+void actuatorForcesFromIndependent(const HybridModel& model, HybridData& data, ConstVectorRef tau_y) {
+  data.tau_y = tau_y;
+  factorActuatorJacobians(model, data);
+  actuatorForces(model, data);
 }
 
-void forwardDynamics(const HybridModel& hm, HybridData& hd, ConstVectorRef y, ConstVectorRef yd, ConstVectorRef tau_u,
-                     const ExternalForces* f_ext) {
-  if (tau_u.size() != hm.p)
-    throw Error(hm.submechanism_file, "τ_u", "expected " + std::to_string(hm.p) + " actuator forces");
-  closeLoops(hm, hd, y, yd);
+void forwardDynamics(const HybridModel& model, HybridData& data, ConstVectorRef y, ConstVectorRef yd,
+                     ConstVectorRef tau_u, const ExternalForces* f_ext) {
+  if (tau_u.size() != model.p) {
+    throw Error(model.submechanism_file, "τ_u", "expected " + std::to_string(model.p) + " actuator forces");
+  }
+  closeLoops(model, data, y, yd);
   // τ_y = G_uᵀ τ_u: the actuators' power equals the independent joints' power.
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
-    auto ty = hd.tau_y.segment(hm.yd_offset[i], mod.m());
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
+    auto ty = data.tau_y.segment(model.yd_offset[i], mod.m());
     if (mod.p() == 0) {
       ty.setZero();
     } else {
-      ty.noalias() = hd.modules[i].Gu.transpose() * tau_u.segment(hm.u_offset[i], mod.p());
+      ty.noalias() = data.modules[i].Gu.transpose() * tau_u.segment(model.u_offset[i], mod.p());
     }
   }
-  hd.tau_u = tau_u;
-  solveForwardDynamics(hm, hd, y, yd, f_ext);
+  data.tau_u = tau_u;
+  solveForwardDynamics(model, data, y, yd, f_ext);
 }
 
-void forwardDynamicsIndependent(const HybridModel& hm, HybridData& hd, ConstVectorRef y, ConstVectorRef yd,
+void forwardDynamicsIndependent(const HybridModel& model, HybridData& data, ConstVectorRef y, ConstVectorRef yd,
                                 ConstVectorRef tau_y, const ExternalForces* f_ext) {
-  if (tau_y.size() != hm.m) throw Error(hm.submechanism_file, "τ_y", "expected " + std::to_string(hm.m) + " forces");
-  hd.tau_y = tau_y;
-  solveForwardDynamics(hm, hd, y, yd, f_ext);
+  if (tau_y.size() != model.m) {
+    throw Error(model.submechanism_file, "τ_y", "expected " + std::to_string(model.m) + " forces");
+  }
+  data.tau_y = tau_y;
+  solveForwardDynamics(model, data, y, yd, f_ext);
 }
 
-const MatrixX& independentMassMatrix(const HybridModel& hm, HybridData& hd, ConstVectorRef y) {
-  closeLoops(hm, hd, y, hd.yd.setZero());
-  crba(hm.tree, hd.tree, hd.q);
-  assembleHy(hm, hd);
-  return hd.Hy;
+const MatrixX& independentMassMatrix(const HybridModel& model, HybridData& data, ConstVectorRef y) {
+  closeLoops(model, data, y, data.yd.setZero());
+  crba(model.tree, data.tree, data.q);
+  assembleHy(model, data);
+  return data.Hy;
 }
 
-const MatrixX& actuationMassMatrix(const HybridModel& hm, HybridData& hd, ConstVectorRef y) {
-  independentMassMatrix(hm, hd, y);
-  factorActuatorJacobians(hm, hd);
+const MatrixX& actuationMassMatrix(const HybridModel& model, HybridData& data, ConstVectorRef y) {
+  independentMassMatrix(model, data, y);
+  factorActuatorJacobians(model, data);
   // Hu = Tᵀ Hy T, T = blockdiag(1 or G_u,i⁻¹): first Hy T (columns), then Tᵀ (rows).
-  hd.Hu = hd.Hy;
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
+  data.Hu = data.Hy;
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
     if (mod.p() == 0) continue;
     if (mod.p() != mod.m()) {
-      throw ModelError(hm.submechanism_file, "module '" + mod.spec().label() + "'",
+      throw ModelError(model.submechanism_file, "module '" + mod.spec().label() + "'",
                        "the actuation-space inertia needs a square G_u (redundant actuation has no unique one)");
     }
-    rightSolveGu(hd, i, mod.m(), hd.Hu.middleCols(hm.yd_offset[i], mod.m()));
+    rightSolveGu(data, i, mod.m(), data.Hu.middleCols(model.yd_offset[i], mod.m()));
   }
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
     if (mod.p() == 0) continue;
-    auto rows = hd.Hu.middleRows(hm.yd_offset[i], mod.m());
-    auto b = hd.W2.topLeftCorner(mod.m(), hd.Hu.cols());
-    b.noalias() = hd.Gu_solve[i].transpose() * rows;
+    auto rows = data.Hu.middleRows(model.yd_offset[i], mod.m());
+    auto b = data.W2.topLeftCorner(mod.m(), data.Hu.cols());
+    b.noalias() = data.Gu_solve[i].transpose() * rows;
     rows = b;
   }
-  return hd.Hu;
+  return data.Hu;
 }
 
-void frameJacobianIndependent(const HybridModel& hm, HybridData& hd, int frame, ReferenceFrame ref,
+void frameJacobianIndependent(const HybridModel& model, HybridData& data, int frame, ReferenceFrame ref,
                               Eigen::Ref<Matrix6X> Jy) {
-  forwardKinematics(hm.tree, hd.tree, hd.q);
-  frameJacobian(hm.tree, hd.tree, frame, ref, hd.tree.J);
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
-    Jy.middleCols(hm.yd_offset[i], mod.m()).noalias() = hd.tree.J.middleCols(hm.v_offset[i], mod.n()) * hd.modules[i].G;
+  forwardKinematics(model.tree, data.tree, data.q);
+  frameJacobian(model.tree, data.tree, frame, ref, data.tree.J);
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
+    Jy.middleCols(model.yd_offset[i], mod.m()).noalias() =
+        data.tree.J.middleCols(model.v_offset[i], mod.n()) * data.modules[i].G;
   }
 }
 
-void frameJacobianActuation(const HybridModel& hm, HybridData& hd, int frame, ReferenceFrame ref,
+void frameJacobianActuation(const HybridModel& model, HybridData& data, int frame, ReferenceFrame ref,
                             Eigen::Ref<Matrix6X> Ju) {
-  frameJacobianIndependent(hm, hd, frame, ref, Ju);
-  factorActuatorJacobians(hm, hd);
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
+  frameJacobianIndependent(model, data, frame, ref, Ju);
+  factorActuatorJacobians(model, data);
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
     if (mod.p() == 0) continue;
     if (mod.p() != mod.m()) {
-      throw ModelError(hm.submechanism_file, "module '" + mod.spec().label() + "'",
+      throw ModelError(model.submechanism_file, "module '" + mod.spec().label() + "'",
                        "actuation-space Jacobian needs a square G_u");
     }
-    rightSolveGu(hd, i, mod.m(), Ju.middleCols(hm.yd_offset[i], mod.m()));
+    rightSolveGu(data, i, mod.m(), Ju.middleCols(model.yd_offset[i], mod.m()));
   }
 }
 
-void comJacobianIndependent(const HybridModel& hm, HybridData& hd,
+void comJacobianIndependent(const HybridModel& model, HybridData& data,
                             Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> Jy) {
-  jacobianCenterOfMass(hm.tree, hd.tree, hd.q);
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
-    Jy.middleCols(hm.yd_offset[i], mod.m()).noalias() =
-        hd.tree.Jcom.middleCols(hm.v_offset[i], mod.n()) * hd.modules[i].G;
+  jacobianCenterOfMass(model.tree, data.tree, data.q);
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
+    Jy.middleCols(model.yd_offset[i], mod.m()).noalias() =
+        data.tree.Jcom.middleCols(model.v_offset[i], mod.n()) * data.modules[i].G;
   }
 }
 
-void inverseStatics(const HybridModel& hm, HybridData& hd, ConstVectorRef y, const ExternalForces* f_ext) {
-  hd.rhs.setZero();
-  inverseDynamics(hm, hd, y, hd.rhs, hd.rhs, f_ext);
+void inverseStatics(const HybridModel& model, HybridData& data, ConstVectorRef y, const ExternalForces* f_ext) {
+  data.rhs.setZero();
+  inverseDynamics(model, data, y, data.rhs, data.rhs, f_ext);
 }
 
 }  // namespace spindle

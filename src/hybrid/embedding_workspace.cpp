@@ -6,11 +6,12 @@
 
 namespace spindle {
 
-void EmbeddingWorkspace::build(const HybridModel& hm) {
-  const Model& t = hm.tree;
+void EmbeddingWorkspace::build(const HybridModel& model) {
+  const Model& t = model.tree;
   std::vector<int> body_of_v(t.nv, 0);
-  for (int b = 1; b < t.nbodies; ++b)
+  for (int b = 1; b < t.nbodies; ++b) {
     for (int k = 0; k < t.joint_nv[b]; ++k) body_of_v[t.idx_v[b] + k] = b;
+  }
 
   nodes.clear();
   unsupported.clear();
@@ -19,12 +20,13 @@ void EmbeddingWorkspace::build(const HybridModel& hm) {
   c.assign(t.nbodies, Motion::Zero());
   L.clear();
   K.clear();
-  int cols = 0, max_m = 0;
-  for (int i = 0; i < hm.moduleCount(); ++i) {
-    const Submechanism& mod = *hm.modules[i];
+  int cols = 0;
+  int max_m = 0;
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
     if (mod.n() == 0) continue;
-    const int first = body_of_v[hm.v_offset[i]];
-    const int last = body_of_v[hm.v_offset[i] + mod.n() - 1];
+    const int first = body_of_v[model.v_offset[i]];
+    const int last = body_of_v[model.v_offset[i] + mod.n() - 1];
     if (mod.isSerial()) {
       for (int b = first; b <= last; ++b) {
         EmbeddingNode node;
@@ -32,7 +34,7 @@ void EmbeddingWorkspace::build(const HybridModel& hm) {
         node.first_body = b;
         node.handle = t.parent[b];
         node.m = t.joint_nv[b];
-        node.yd = hm.yd_offset[i] + (t.idx_v[b] - hm.v_offset[i]);
+        node.yd = model.yd_offset[i] + (t.idx_v[b] - model.v_offset[i]);
         nodes.push_back(node);
       }
       continue;
@@ -42,7 +44,7 @@ void EmbeddingWorkspace::build(const HybridModel& hm) {
     node.first_body = first;
     node.bodies = last - first + 1;
     node.m = mod.m();
-    node.yd = hm.yd_offset[i];
+    node.yd = model.yd_offset[i];
     node.embedded = true;
     node.handle = -1;
     // The tree numbers a module's joints consecutively (HybridModel); its bodies outside-first.
@@ -62,17 +64,17 @@ void EmbeddingWorkspace::build(const HybridModel& hm) {
       cols += node.m;
     }
     node.factor = static_cast<int>(L.size());
-    L.push_back(MatrixX::Zero(node.m, node.m));
-    K.push_back(MatrixX::Zero(node.m, 6));
+    L.emplace_back(MatrixX::Zero(node.m, node.m));
+    K.emplace_back(MatrixX::Zero(node.m, 6));
     max_m = std::max(max_m, node.m);
     nodes.push_back(node);
   }
   J = Matrix6X::Zero(6, cols);
   F = Matrix6X::Zero(6, cols);
-  z = VectorX::Zero(hm.m);
-  tau_y = VectorX::Zero(hm.m);
-  w = VectorX::Zero(hm.m);
-  yd_zero = VectorX::Zero(hm.m);
+  z = VectorX::Zero(model.m);
+  tau_y = VectorX::Zero(model.m);
+  w = VectorX::Zero(model.m);
+  yd_zero = VectorX::Zero(model.m);
   UA = Matrix6X::Zero(6, max_m);
 }
 

@@ -17,8 +17,9 @@ std::string forwardDynamicsMethodName(ForwardDynamicsMethod method) {
 
 ForwardDynamicsMethod parseForwardDynamicsMethod(const std::string& name) {
   const auto& names = forwardDynamicsMethodNames();
-  for (std::size_t i = 0; i < names.size(); ++i)
+  for (std::size_t i = 0; i < names.size(); ++i) {
     if (names[i] == name) return static_cast<ForwardDynamicsMethod>(i);
+  }
   std::string valid;
   for (const std::string& n : names) valid += (valid.empty() ? "" : ", ") + n;
   throw Error("", "forward-dynamics method", "unknown method '" + name + "' (valid: " + valid + ")");

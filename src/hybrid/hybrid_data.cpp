@@ -32,10 +32,10 @@ HybridData::HybridData(const HybridModel& model)
   for (const SubmechanismPtr& mod : model.modules) {
     modules.push_back(mod->createState());
     const int sq = mod->p() == mod->m() ? mod->p() : mod->m();
-    Gu_solve.push_back(MatrixX::Zero(mod->m(), mod->p()));
-    Gu_work.push_back(MatrixX::Zero(sq, sq));
-    Gu_normal.push_back(MatrixX::Zero(mod->m(), mod->m()));
-    Gu_normal_inv.push_back(MatrixX::Zero(mod->m(), mod->m()));
+    Gu_solve.emplace_back(MatrixX::Zero(mod->m(), mod->p()));
+    Gu_work.emplace_back(MatrixX::Zero(sq, sq));
+    Gu_normal.emplace_back(MatrixX::Zero(mod->m(), mod->m()));
+    Gu_normal_inv.emplace_back(MatrixX::Zero(mod->m(), mod->m()));
   }
   embedding.build(model);
 }

@@ -118,8 +118,9 @@ HybridModel loadHybridModel(const std::string& urdf, const std::string& submecha
   for (std::size_t k = 0; k < file.modules.size(); ++k) {
     const ModuleSpec& s = file.modules[k];
     const bool ff = classifyModuleType(s.type) == ModuleKind::FreeFlyer;
-    if (ff && k != 0)
+    if (ff && k != 0) {
       throw ModelError(yml, "module '" + s.label() + "'", "a free-flyer (3T+3R) module must come first");
+    }
     if (ff && !s.spanning_tree.empty() && !urdf_joints.contains(s.spanning_tree.front())) {
       add_free_flyer = true;
       continue;
@@ -146,9 +147,10 @@ HybridModel loadHybridModel(const std::string& urdf, const std::string& submecha
   UrdfOptions uo;
   uo.joint_order = order;
   uo.floating_base = add_free_flyer;
-  if (add_free_flyer)
+  if (add_free_flyer) {
     uo.floating_joint_name =
         file.modules.front().contextual_name.empty() ? "floating_base" : file.modules.front().contextual_name;
+  }
   try {
     hm.tree = loadUrdf(urdf, uo);
   } catch (const ModelError& e) {

@@ -67,7 +67,8 @@ std::shared_ptr<const NumericalModule> lambdaTwin(const RrprModule& mod, const s
   const int ba = src.body(spec.spanning_tree[mod.actuatorIndex()]);
   const int bc = src.body(spec.spanning_tree[mod.crankIndex()]);
   const Vector3 n = (src.pose(ba).R.transpose() * src.worldAxis(bp)).normalized();
-  const Vector3 e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+  const Vector3 e1 = n.unitOrthogonal();
+  const Vector3 e2 = n.cross(e1);
   LoopConstraintSpec lc;
   lc.cut_joint = spec.spanning_tree[mod.actuatorIndex()] + "_cut";
   lc.predecessor_body = src.model.body_name[ba];
@@ -97,11 +98,12 @@ std::shared_ptr<const NumericalModule> ankleTwin(const Sprr2u1Module& mod, const
     const Vector3 rod_local = src.model.axis[ba].normalized();
     const Vector3 e = std::abs(c.z()) < 0.9 ? Vector3::UnitZ() : Vector3::UnitY();
     const Vector3 f1 = (e - e.dot(c) * c).normalized();
-    if (std::abs(f1.dot(rod_local)) < 1.0 - 1e-9)
+    if (std::abs(f1.dot(rod_local)) < 1.0 - 1e-9) {
       throw ModelError(source_file, "module '" + spec.label() + "'",
                        "the rod of leg " + std::to_string(i + 1) +
                            " is not along its link frame's z (or y) axis: its universal cut joint cannot be "
                            "expressed as a loop constraint for the implicit dynamics");
+    }
     LoopConstraintSpec lc;
     lc.cut_joint = spec.spanning_tree[leg.iAct] + "_rod_end";
     lc.predecessor_body = src.model.body_name[ba];

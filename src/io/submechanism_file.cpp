@@ -381,16 +381,18 @@ YAML::Node loadYaml(const std::string& yaml, const std::string& path) {
 
 SubmechanismFile readDocument(const YAML::Node& root, const std::string& path) {
   if (root.IsNull()) throw ParseError(path, "", "the file is empty: no top-level 'submechanisms' key");
-  if (!root.IsMap())
+  if (!root.IsMap()) {
     throw ParseError(path, withLine("top level", lineOf(root)),
                      "no top-level 'submechanisms' key (the document is not a map)");
+  }
   const YAML::Node list = root["submechanisms"];
   if (!list.IsDefined()) failMissingKey(root, "submechanisms", Context{path, "top level"});
   if (list.IsNull() || (list.IsSequence() && list.size() == 0)) {
     throw ParseError(path, withLine("'submechanisms'", lineOf(list)), "the list of modules is empty");
   }
-  if (!list.IsSequence())
+  if (!list.IsSequence()) {
     throw ParseError(path, withLine("'submechanisms'", lineOf(list)), "must be a list of modules");
+  }
 
   SubmechanismFile result;
   result.path = path;

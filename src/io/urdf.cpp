@@ -31,8 +31,8 @@ struct RawJoint {
 std::string elementName(const char* kind, const std::string& name) { return std::string(kind) + " '" + name + "'"; }
 
 // Recurses once per XML level; checkNestingDepth bounds the depth (kMaxXmlDepth) first.
-void checkNumbers(const std::string& file, const std::string& owner,
-                  const TiXmlElement* e) {  // NOLINT(misc-no-recursion)
+// NOLINTNEXTLINE(misc-no-recursion)
+void checkNumbers(const std::string& file, const std::string& owner, const TiXmlElement* e) {
   static const std::set<std::string> numeric = {"xyz",      "rpy",        "value",  "ixx",     "ixy",     "ixz",
                                                 "iyy",      "iyz",        "izz",    "lower",   "upper",   "effort",
                                                 "velocity", "multiplier", "offset", "damping", "friction"};
@@ -428,8 +428,9 @@ Model loadUrdfString(const std::string& xml, const std::string& source_name, con
   // Frames in document order, and inertias folded into the body that carries each link.
   for (const std::string& name : raw.links) {
     const auto it = link_body.find(name);
-    if (it == link_body.end())
+    if (it == link_body.end()) {
       throw ParseError(file, elementName("link", name), "is not connected to the root '" + root + "'");
+    }
     const auto [body, placement] = it->second;
     model.frames.push_back({name, body, placement});
     const urdf::LinkConstSharedPtr link = u->getLink(name);

@@ -1,6 +1,6 @@
 #include "utf8_check.hpp"
 
-#include <cstdio>
+#include <string_view>
 
 #include "spindle/error.hpp"
 
@@ -17,7 +17,8 @@ std::size_t sequenceLength(const std::string& text, std::size_t i) {
   const unsigned char c = at(i);
   if (c < 0x80U) return 1;
   std::size_t len = 0;
-  unsigned char lo = 0x80U, hi = 0xBFU;
+  unsigned char lo = 0x80U;
+  unsigned char hi = 0xBFU;
   if (c >= 0xC2U && c <= 0xDFU) {
     len = 2;
   } else if (c >= 0xE0U && c <= 0xEFU) {
@@ -39,6 +40,15 @@ std::size_t sequenceLength(const std::string& text, std::size_t i) {
   return len;
 }
 
+// "0xAB": a byte as the error message shows it.
+std::string hexByte(unsigned char c) {
+  constexpr std::string_view kDigits = "0123456789ABCDEF";
+  std::string hex = "0x";
+  hex += kDigits[c >> 4U];
+  hex += kDigits[c & 0x0FU];
+  return hex;
+}
+
 }  // namespace
 
 void checkUtf8(const std::string& text, const std::string& file) {
@@ -46,10 +56,9 @@ void checkUtf8(const std::string& text, const std::string& file) {
   for (std::size_t i = 0; i < text.size();) {
     const std::size_t len = sequenceLength(text, i);
     if (len == 0) {
-      char byte[8];
-      std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(text[i])));
-      throw ParseError(file, "line " + std::to_string(line) + ", byte " + std::to_string(i),
-                       std::string("not valid UTF-8 (byte ") + byte + "); save the file as UTF-8");
+      throw ParseError(
+          file, "line " + std::to_string(line) + ", byte " + std::to_string(i),
+          "not valid UTF-8 (byte " + hexByte(static_cast<unsigned char>(text[i])) + "); save the file as UTF-8");
     }
     if (text[i] == '\n') ++line;
     i += len;

@@ -1,5 +1,7 @@
 #include "spindle/model/model.hpp"
 
+#include <array>
+
 #include "spindle/error.hpp"
 
 namespace spindle {
@@ -56,7 +58,7 @@ VectorX Model::neutral() const {
 std::vector<std::string> Model::velocityNames() const {
   std::vector<std::string> names;
   names.reserve(nv);
-  static const char* ff[6] = {"wx", "wy", "wz", "vx", "vy", "vz"};
+  static constexpr std::array<const char*, 6> ff = {"wx", "wy", "wz", "vx", "vy", "vz"};
   for (int i = 1; i < nbodies; ++i) {
     if (joint_type[i] == JointType::Floating) {
       for (const char* s : ff) names.push_back(joint_name[i] + "_" + s);

@@ -59,6 +59,30 @@ struct LeastSquares {
 }  // namespace
 
 namespace {
+// The unit b ⊥ c fixed in the successor for each constrained rotation axis c (unit) of a cut joint.
+std::vector<Vector3> successorAxes(const std::vector<Vector3>& rot, const std::string& where) {
+  auto orthogonalTo = [](const Vector3& c, const Vector3& e) { return Vector3((e - e.dot(c) * c).normalized()); };
+  std::vector<Vector3> b_of(rot.size());
+  if (rot.size() == 1) {
+    const Vector3& cx = rot[0];
+    const Vector3 f1 = std::abs(cx.z()) < 0.9 ? orthogonalTo(cx, Vector3::UnitZ()) : orthogonalTo(cx, Vector3::UnitY());
+    b_of[0] = f1.cross(cx);
+  } else if (rot.size() == 2) {
+    const Vector3 f = rot[0].cross(rot[1]);
+    if (f.norm() < 1e-9) throw ModelError("", where, "two rotational constraint axes are parallel");
+    b_of[0] = b_of[1] = f.normalized();
+    if (std::abs(rot[0].dot(rot[1])) > 1e-9) {
+      throw ModelError("", where, "rotational constraint axes must be orthogonal");
+    }
+  } else {
+    for (std::size_t j = 0; j < rot.size(); ++j) {
+      const Vector3& cx = rot[j];
+      b_of[j] = std::abs(cx.z()) < 0.9 ? orthogonalTo(cx, Vector3::UnitZ()) : orthogonalTo(cx, Vector3::UnitY());
+    }
+  }
+  return b_of;
+}
+
 // Rotational rows of a cut joint (see the class comment): for each constrained axis c, a unit b ⊥ c
 // fixed in the successor and a = c × b fixed in the predecessor, so φ = aᵀ R_rel b has
 // φ̇ = cᵀ ω_rel at R_rel = 1.
@@ -73,24 +97,7 @@ void buildRows(const LoopConstraintSpec& lc, NumericalModule::Cut& c, const std:
     }
     if (w.norm() > 1e-12) rot.push_back(w.normalized());
   }
-  auto orthogonalTo = [](const Vector3& c, const Vector3& e) { return Vector3((e - e.dot(c) * c).normalized()); };
-  std::vector<Vector3> b_of(rot.size());
-  if (rot.size() == 1) {
-    const Vector3& cx = rot[0];
-    const Vector3 f1 = std::abs(cx.z()) < 0.9 ? orthogonalTo(cx, Vector3::UnitZ()) : orthogonalTo(cx, Vector3::UnitY());
-    b_of[0] = f1.cross(cx);
-  } else if (rot.size() == 2) {
-    const Vector3 f = rot[0].cross(rot[1]);
-    if (f.norm() < 1e-9) throw ModelError("", where, "two rotational constraint axes are parallel");
-    b_of[0] = b_of[1] = f.normalized();
-    if (std::abs(rot[0].dot(rot[1])) > 1e-9)
-      throw ModelError("", where, "rotational constraint axes must be orthogonal");
-  } else {
-    for (std::size_t j = 0; j < rot.size(); ++j) {
-      const Vector3& cx = rot[j];
-      b_of[j] = std::abs(cx.z()) < 0.9 ? orthogonalTo(cx, Vector3::UnitZ()) : orthogonalTo(cx, Vector3::UnitY());
-    }
-  }
+  const std::vector<Vector3> b_of = successorAxes(rot, where);
   std::size_t r = 0;
   for (const ConstraintAxis& ax : lc.axes) {
     const Vector3 w = ax.axis.head<3>();
@@ -104,7 +111,7 @@ void buildRows(const LoopConstraintSpec& lc, NumericalModule::Cut& c, const std:
       if (v.norm() < 1e-12) throw ModelError("", where, "constraint axis '" + ax.name + "' is zero");
       c.rotational.push_back(false);
       c.a.push_back(v.normalized());
-      c.b.push_back(Vector3::Zero());
+      c.b.emplace_back(Vector3::Zero());
     }
   }
 }
@@ -155,17 +162,37 @@ NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& sour
       options_(options) {
   const std::string who = "module '" + spec.label() + "'";
   if (spec.loop_constraints.empty()) throw ModelError(source, who, "a NUMERICAL module needs loop_constraints");
-  if (!spec.file_path.empty()) {
+  loadModel(tree_urdf, who);
+  indexJoints(who);
+  buildCuts(who);
+  // The module must be assembled at q = 0 with a regular constraint Jacobian there.
+  const ModuleState s = createState();
+  const VectorX r = residual(s.q);
+  if (r.cwiseAbs().maxCoeff() > 1e-6) {
+    std::ostringstream msg;
+    msg << "the module URDF is not assembled at q = 0 (constraint residual " << r.cwiseAbs().maxCoeff()
+        << "); check predecessor/successor bodies";
+    throw ModelError(urdf_, who, msg.str());
+  }
+  holdUndeterminedJoints(s.q, who);
+}
+
+void NumericalModule::loadModel(const std::string& tree_urdf, const std::string& who) {
+  if (!spec().file_path.empty()) {
     UrdfOptions uo;
-    uo.joint_order = spec.spanning_tree;
-    urdf_ = spec.file_path;
+    uo.joint_order = spec().spanning_tree;
+    urdf_ = spec().file_path;
     model_ = loadUrdf(urdf_, uo);
   } else if (!tree_urdf.empty()) {
     urdf_ = tree_urdf;
     model_ = loadUrdf(urdf_);
   } else {
-    throw ModelError(source, who, "a NUMERICAL module needs a file_path to its URDF");
+    throw ModelError(source_, who, "a NUMERICAL module needs a file_path to its URDF");
   }
+}
+
+void NumericalModule::indexJoints(const std::string& who) {
+  const ModuleSpec& spec = this->spec();
   for (const std::string& j : spec.spanning_tree) {
     const int b = model_.jointIndex(j);
     if (model_.joint_type[b] == JointType::Floating) {
@@ -175,7 +202,7 @@ NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& sour
     model_v_.push_back(model_.idx_v[b]);
   }
   for (int a : activeIndex()) {
-    if (a < 0) throw ModelError(source, who, "an active joint is not in its spanning tree");
+    if (a < 0) throw ModelError(source_, who, "an active joint is not in its spanning tree");
   }
 
   for (int k = 0; k < n(); ++k) {
@@ -184,20 +211,22 @@ NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& sour
   }
   for (const std::string& y : spec.independent) {
     const int k = indexOf(spec.spanning_tree, y);
-    if (k < 0) throw ModelError(source, who, "independent joint '" + y + "' is not in its spanning tree");
+    if (k < 0) throw ModelError(source_, who, "independent joint '" + y + "' is not in its spanning tree");
     indep_idx_.push_back(k);
   }
+}
 
+void NumericalModule::buildCuts(const std::string& who) {
   // Cut frames from the module assembled at q = 0 (eqs. 18.1–18.4 with ᵖT_k = 1).
   Data d(model_);
   forwardKinematics(model_, d, model_.neutral());
-  for (const LoopConstraintSpec& lc : spec.loop_constraints) {
+  for (const LoopConstraintSpec& lc : spec().loop_constraints) {
     const std::string where = who + ": cut joint '" + lc.cut_joint + "'";
     const auto pf = model_.findFrame(lc.predecessor_body);
     const auto sf = model_.findFrame(lc.successor_body);
     if (!pf) throw ModelError(urdf_, where, "predecessor body '" + lc.predecessor_body + "' is not a link");
     if (!sf) throw ModelError(urdf_, where, "successor body '" + lc.successor_body + "' is not a link");
-    if (lc.axes.empty()) throw ModelError(source, where, "has no constraint axes");
+    if (lc.axes.empty()) throw ModelError(source_, where, "has no constraint axes");
     Cut c;
     c.pred_frame = *pf;
     c.succ_frame = *sf;
@@ -206,58 +235,51 @@ NumericalModule::NumericalModule(const ModuleSpec& spec, const std::string& sour
     rows_ += static_cast<int>(lc.axes.size());
     cuts_.push_back(c);
   }
-  // The module must be assembled at q = 0 with a regular constraint Jacobian there.
-  ModuleState s = createState();
-  const VectorX r = residual(s.q);
-  if (r.cwiseAbs().maxCoeff() > 1e-6) {
-    std::ostringstream msg;
-    msg << "the module URDF is not assembled at q = 0 (constraint residual " << r.cwiseAbs().maxCoeff()
-        << "); check predecessor/successor bodies";
-    throw ModelError(urdf_, who, msg.str());
-  }
+}
 
+void NumericalModule::holdUndeterminedJoints(const VectorX& q0, const std::string& who) {
   // Dependent joints the constraints do not fix to first order (K_d loses rank at the reference:
   // e.g. HyPer-2's knee, whose out-of-plane cut joint only enters at second order) are held at
   // their reference position, the minimum-norm choice of HyRoDyn's assembly; the loops still
   // close exactly. Say so, because a genuinely under-constrained module would look the same.
-  {
-    Work w(model_, n(), rows_, static_cast<int>(dep_idx_.size()), static_cast<int>(nonactive_idx_.size()));
-    evaluate(w, s.q, true);
-    MatrixX Kd(rows_, static_cast<Eigen::Index>(dep_idx_.size()));
-    for (std::size_t j = 0; j < dep_idx_.size(); ++j) Kd.col(j) = w.K.col(dep_idx_[j]);
-    // An independent joint that no loop constrains cannot drive the actuators (K_i column zero):
-    // the cut joints are on the wrong bodies.
-    for (int j = 0; j < m(); ++j) {
-      if (w.K.col(indep_idx_[j]).cwiseAbs().maxCoeff() < 1e-12) {
-        throw ModelError(source, who,
-                         "independent joint '" + spec.independent[j] +
-                             "' is in none of the module's loops (its column of the constraint Jacobian is zero); "
-                             "check the cut joints' predecessor and successor bodies");
-      }
-    }
-    Eigen::ColPivHouseholderQR<MatrixX> qr(Kd);
-    qr.setThreshold(1e-9);
-    const int rank = static_cast<int>(qr.rank());
-    if (rank < static_cast<int>(dep_idx_.size())) {
-      std::vector<int> keep;
-      for (int j = 0; j < rank; ++j) keep.push_back(dep_idx_[qr.colsPermutation().indices()[j]]);
-      for (int j = rank; j < static_cast<int>(dep_idx_.size()); ++j) {
-        const int k = dep_idx_[qr.colsPermutation().indices()[j]];
-        locked_idx_.push_back(k);
-        notes_.push_back(who + ": joint '" + spec.spanning_tree[k] +
-                         "' is not determined by the loop constraints at the reference configuration (rank " +
-                         std::to_string(rank) + " for " + std::to_string(dep_idx_.size()) +
-                         " dependent joints); it is held at its reference position");
-      }
-      std::sort(keep.begin(), keep.end());
-      dep_idx_ = keep;
-      std::vector<int> nonactive;
-      for (int k : nonactive_idx_) {
-        if (std::find(locked_idx_.begin(), locked_idx_.end(), k) == locked_idx_.end()) nonactive.push_back(k);
-      }
-      nonactive_idx_ = nonactive;
+  const ModuleSpec& spec = this->spec();
+  const int nd = static_cast<int>(dep_idx_.size());
+  Work w(model_, n(), rows_, nd, static_cast<int>(nonactive_idx_.size()));
+  evaluate(w, q0, true);
+  MatrixX Kd(rows_, nd);
+  for (int j = 0; j < nd; ++j) Kd.col(j) = w.K.col(dep_idx_[j]);
+  // An independent joint that no loop constrains cannot drive the actuators (K_i column zero):
+  // the cut joints are on the wrong bodies.
+  for (int j = 0; j < m(); ++j) {
+    if (w.K.col(indep_idx_[j]).cwiseAbs().maxCoeff() < 1e-12) {
+      throw ModelError(source_, who,
+                       "independent joint '" + spec.independent[j] +
+                           "' is in none of the module's loops (its column of the constraint Jacobian is zero); "
+                           "check the cut joints' predecessor and successor bodies");
     }
   }
+  Eigen::ColPivHouseholderQR<MatrixX> qr(Kd);
+  qr.setThreshold(1e-9);
+  const int rank = static_cast<int>(qr.rank());
+  if (rank >= nd) return;
+  std::vector<int> keep;
+  keep.reserve(rank);
+  for (int j = 0; j < rank; ++j) keep.push_back(dep_idx_[qr.colsPermutation().indices()[j]]);
+  for (int j = rank; j < nd; ++j) {
+    const int k = dep_idx_[qr.colsPermutation().indices()[j]];
+    locked_idx_.push_back(k);
+    notes_.push_back(who + ": joint '" + spec.spanning_tree[k] +
+                     "' is not determined by the loop constraints at the reference configuration (rank " +
+                     std::to_string(rank) + " for " + std::to_string(nd) +
+                     " dependent joints); it is held at its reference position");
+  }
+  std::sort(keep.begin(), keep.end());
+  dep_idx_ = keep;
+  std::vector<int> nonactive;
+  for (int k : nonactive_idx_) {
+    if (std::find(locked_idx_.begin(), locked_idx_.end(), k) == locked_idx_.end()) nonactive.push_back(k);
+  }
+  nonactive_idx_ = nonactive;
 }
 
 ModuleState NumericalModule::createState() const {
@@ -340,8 +362,9 @@ void NumericalModule::solveAlongPath(Work& w, const VectorX& q_start, const std:
   // smaller pieces, each warm-started from the last (continuation keeps the assembly mode).
   // Newton may jump to another assembly mode when the start is far away: take pieces of at most
   // 0.1 (rad or m) in the fixed coordinates from the start, and halve them while a piece fails.
+  const int nfixed = static_cast<int>(fixed_idx.size());
   double span = 0.0;
-  for (std::size_t j = 0; j < fixed_idx.size(); ++j) {
+  for (int j = 0; j < nfixed; ++j) {
     if (!std::isfinite(to[j])) {
       throw NumericalError(source_, "module '" + spec().label() + "'", std::string(what) + ": input is not finite");
     }
@@ -359,7 +382,7 @@ void NumericalModule::solveAlongPath(Work& w, const VectorX& q_start, const std:
     w.q = q_start;
     for (int k = 1; k <= pieces; ++k) {
       const double t = static_cast<double>(k) / pieces;
-      for (std::size_t j = 0; j < fixed_idx.size(); ++j) w.q[fixed_idx[j]] = from[j] + t * (to[j] - from[j]);
+      for (int j = 0; j < nfixed; ++j) w.q[fixed_idx[j]] = from[j] + t * (to[j] - from[j]);
       result = newton(w, free_idx);
       if (result != Solve::Converged) break;
     }

@@ -75,7 +75,7 @@ std::string canonicalModuleType(const std::string& type) {
 std::vector<std::string> implementedAnalyticalTypes() {
   std::vector<std::string> out;
   for (const AnalyticalType& t : analyticalTypes()) {
-    if (t.factory) out.push_back(t.canonical);
+    if (t.factory) out.emplace_back(t.canonical);
   }
   return out;
 }

@@ -60,8 +60,9 @@ Roles rolesOf(const ModuleSpec& spec, const std::string& source) {
   if (r.crank < 0) {
     throw ModelError(source, who, "independent joint '" + spec.independent[0] + "' is not in its spanning tree");
   }
-  if (r.actuator < 0)
+  if (r.actuator < 0) {
     throw ModelError(source, who, "active joint '" + spec.active[0] + "' is not in its spanning tree");
+  }
   if (r.crank == r.actuator) {
     throw ModelError(source, who,
                      "joint '" + spec.active[0] + "' cannot be both the independent crank and the actuator");

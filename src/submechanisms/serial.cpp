@@ -15,8 +15,9 @@ std::vector<int> activeIndices(const ModuleSpec& spec, const std::string& file) 
   std::vector<int> idx;
   for (const std::string& a : spec.active) {
     const int k = indexIn(spec.spanning_tree, a);
-    if (k < 0)
+    if (k < 0) {
       throw ModelError(file, "module '" + spec.label() + "'", "active joint '" + a + "' is not in its spanning tree");
+    }
     idx.push_back(k);
   }
   return idx;
@@ -35,9 +36,10 @@ SerialModule::SerialModule(const ModuleSpec& spec, const std::string& source)
   }
   for (const std::string& y : spec.independent) {
     const int k = indexIn(spec.spanning_tree, y);
-    if (k < 0)
+    if (k < 0) {
       throw ModelError(source, "module '" + spec.label() + "'",
                        "independent joint '" + y + "' is not in its spanning tree");
+    }
     q_of_y_.push_back(k);
   }
 }
@@ -49,7 +51,7 @@ ModuleState SerialModule::createState() const {
   return s;
 }
 
-void SerialModule::closure(ConstVectorRef y, ConstVectorRef, ModuleState& s) const {
+void SerialModule::closure(ConstVectorRef y, ConstVectorRef /*yd*/, ModuleState& s) const {
   s.y = y;
   for (int j = 0; j < m(); ++j) s.q[q_of_y_[j]] = y[j];
 }
@@ -81,12 +83,12 @@ ModuleState FreeFlyerModule::createState() const {
   return s;
 }
 
-void FreeFlyerModule::closure(ConstVectorRef y, ConstVectorRef, ModuleState& s) const {
+void FreeFlyerModule::closure(ConstVectorRef y, ConstVectorRef /*yd*/, ModuleState& s) const {
   s.y = y;
   s.q = y;
 }
 
-void FreeFlyerModule::independentFromActuated(ConstVectorRef, ModuleState&) const {
+void FreeFlyerModule::independentFromActuated(ConstVectorRef /*u*/, ModuleState& /*s*/) const {
   // Nothing is actuated: the base pose stays what it was.
 }
 

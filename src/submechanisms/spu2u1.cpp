@@ -229,8 +229,9 @@ Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_fil
   base_link_ = model.body_name[base];
   platform_link_ = model.body_name[u2];
   for (int b : model.children[u1]) {
-    if (b != u2 && inModule(b))
+    if (b != u2 && inModule(b)) {
       bad("'" + model.joint_name[b] + "' hangs from the link of U joint '" + model.joint_name[u1] + "'");
+    }
   }
   for (int b : model.children[u2]) {
     if (inModule(b)) bad("'" + model.joint_name[b] + "' hangs from the platform; the legs end in spherical cut joints");
@@ -249,8 +250,9 @@ Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_fil
       return out;
     };
     const std::vector<int> k1 = moduleChildren(b);
-    if (!revolute(b) || k1.size() != 1)
+    if (!revolute(b) || k1.size() != 1) {
       bad("'" + model.joint_name[b] + "' must be a revolute with one child joint (B_i1)");
+    }
     c.b2 = k1[0];
     const std::vector<int> k2 = moduleChildren(c.b2);
     if (!revolute(c.b2) || k2.size() != 1) {
@@ -271,8 +273,9 @@ Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_fil
   const SE3& T_p0 = data.oMi[u2];
 
   length_scale_ = 0.0;
-  for (const LegRoles& c : chains)
+  for (const LegRoles& c : chains) {
     length_scale_ = std::max(length_scale_, (data.oMi[c.act].p - data.oMi[c.b1].p).norm());
+  }
   if (!(length_scale_ > 0.0)) bad("the rods have zero length at q = 0");
   if ((X_u1_.R * a_u1_).cross(X_u1_.R * X_u2_.R * a_u2_).norm() < 1e-6) bad("the two U axes are parallel");
 

@@ -40,14 +40,119 @@ double number(const TiXmlElement* e, const char* name, double fallback, const st
   return x;
 }
 
-void collectTransmissions(const TiXmlElement* e, std::vector<const TiXmlElement*>& out) {
-  for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+// The <transmission> elements below `root` (not inside one another), in document order: a
+// depth-first walk with an explicit stack, one entry per open level holding the next sibling.
+std::vector<const TiXmlElement*> collectTransmissions(const TiXmlElement* root) {
+  std::vector<const TiXmlElement*> out;
+  std::vector<const TiXmlElement*> next{root->FirstChildElement()};
+  while (!next.empty()) {
+    const TiXmlElement* c = next.back();
+    if (!c) {
+      next.pop_back();
+      continue;
+    }
+    next.back() = c->NextSiblingElement();
     if (std::string(c->Value()) == "transmission") {
       out.push_back(c);
     } else {
-      collectTransmissions(c, out);
+      next.push_back(c->FirstChildElement());
     }
   }
+  return out;
+}
+
+// The couplings of a transmission URDF by dependent joint: <transmission> elements (urdfdom does
+// not keep them) and mimic tags.
+struct Couplings {
+  std::map<std::string, std::vector<Term>> from_transmission;
+  std::map<std::string, std::vector<Term>> from_mimic;
+};
+
+void readTransmissionTerms(const TiXmlElement* robot, const std::string& file, Couplings& out) {
+  for (const TiXmlElement* t : collectTransmissions(robot)) {
+    const std::string tname = t->Attribute("name") ? t->Attribute("name") : "";
+    for (const TiXmlElement* j = t->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+      const char* jn = j->Attribute("name");
+      if (!jn) throw ParseError(file, "<transmission name=\"" + tname + "\">", "a <joint> without a name");
+      const std::string where = "<transmission name=\"" + tname + "\"> joint '" + jn + "'";
+      for (const TiXmlElement* d = j->FirstChildElement("depends_on"); d; d = d->NextSiblingElement("depends_on")) {
+        const char* on = d->Attribute("joint");
+        if (!on) throw ParseError(file, where, "<depends_on> without a joint attribute");
+        out.from_transmission[jn].push_back(
+            {on, number(d, "multiplier", 1.0, file, where), number(d, "offset", 0.0, file, where)});
+      }
+    }
+  }
+}
+
+void readMimicTerms(const TiXmlElement* robot, const std::string& file, Couplings& out) {
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* mimic = j->FirstChildElement("mimic");
+    const char* jn = j->Attribute("name");
+    if (!mimic || !jn) continue;
+    const std::string where = std::string("joint '") + jn + "' <mimic>";
+    const char* on = mimic->Attribute("joint");
+    if (!on) throw ParseError(file, where, "no joint attribute");
+    out.from_mimic[jn].push_back(
+        {on, number(mimic, "multiplier", 1.0, file, where), number(mimic, "offset", 0.0, file, where)});
+  }
+}
+
+Couplings readCouplings(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  TiXmlDocument doc;
+  doc.Parse(text.str().c_str());
+  if (doc.Error()) {
+    throw ParseError(file, "line " + std::to_string(doc.ErrorRow()), std::string("malformed XML: ") + doc.ErrorDesc());
+  }
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) throw ParseError(file, "<robot>", "no <robot> root element");
+  Couplings couplings;
+  readTransmissionTerms(robot, file, couplings);
+  readMimicTerms(robot, file, couplings);
+  return couplings;
+}
+
+// The module's joint names must name its own independent/active joints, and 1-DOF joints of the URDF.
+void checkJoints(const ModuleSpec& spec, const std::string& source_file, const std::string& who) {
+  for (const std::string& a : spec.active) {
+    if (indexOf(spec.spanning_tree, a) < 0) {
+      throw ModelError(source_file, who, "active joint '" + a + "' is not in its spanning tree");
+    }
+  }
+  for (const std::string& y : spec.independent) {
+    if (indexOf(spec.spanning_tree, y) < 0) {
+      throw ModelError(source_file, who, "independent joint '" + y + "' is not in its spanning tree");
+    }
+  }
+
+  // Every module joint must be a 1-DOF joint of the URDF.
+  const std::string& file = spec.file_path;
+  const Model model = loadUrdf(file);
+  for (const std::string& j : spec.spanning_tree) {
+    const auto it = std::find(model.joint_name.begin(), model.joint_name.end(), j);
+    if (it == model.joint_name.end()) {
+      throw ModelError(file, who, "joint '" + j + "' is not a movable joint of the URDF");
+    }
+    if (model.joint_type[it - model.joint_name.begin()] == JointType::Floating) {
+      throw ModelError(file, who, "joint '" + j + "' is floating; a transmission couples 1-DOF joints");
+    }
+  }
+}
+
+// The coupling terms of dependent joint j: its <transmission> entry, else its mimic tag.
+// Throws if it has neither.
+const std::vector<Term>& termsOf(const Couplings& couplings, const std::string& j, const std::string& file,
+                                 const std::string& who) {
+  const auto t = couplings.from_transmission.find(j);
+  if (t != couplings.from_transmission.end()) return t->second;
+  const auto mi = couplings.from_mimic.find(j);
+  if (mi != couplings.from_mimic.end()) return mi->second;
+  throw ModelError(file, who,
+                   "joint '" + j + "' is neither independent nor coupled (no <transmission> <joint name=\"" + j +
+                       "\"> with <depends_on> and no <mimic>)");
 }
 
 }  // namespace
@@ -65,68 +170,8 @@ TransmissionModule::TransmissionModule(const ModuleSpec& spec, const std::string
   const std::string& file = spec.file_path;
   if (file.empty()) throw ModelError(source_file, who, "a TRANSMISSION module needs a file_path to its URDF");
   if (spec.independent.empty()) throw ModelError(source_file, who, "a TRANSMISSION module needs independent joints");
-  for (const std::string& a : spec.active) {
-    if (indexOf(spec.spanning_tree, a) < 0) {
-      throw ModelError(source_file, who, "active joint '" + a + "' is not in its spanning tree");
-    }
-  }
-  for (const std::string& y : spec.independent) {
-    if (indexOf(spec.spanning_tree, y) < 0) {
-      throw ModelError(source_file, who, "independent joint '" + y + "' is not in its spanning tree");
-    }
-  }
-
-  // Every module joint must be a 1-DOF joint of the URDF.
-  const Model model = loadUrdf(file);
-  for (const std::string& j : spec.spanning_tree) {
-    const auto it = std::find(model.joint_name.begin(), model.joint_name.end(), j);
-    if (it == model.joint_name.end())
-      throw ModelError(file, who, "joint '" + j + "' is not a movable joint of the URDF");
-    if (model.joint_type[it - model.joint_name.begin()] == JointType::Floating) {
-      throw ModelError(file, who, "joint '" + j + "' is floating; a transmission couples 1-DOF joints");
-    }
-  }
-
-  // The couplings: <transmission> elements (urdfdom does not keep them) and mimic tags.
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  TiXmlDocument doc;
-  doc.Parse(text.str().c_str());
-  if (doc.Error()) {
-    throw ParseError(file, "line " + std::to_string(doc.ErrorRow()), std::string("malformed XML: ") + doc.ErrorDesc());
-  }
-  const TiXmlElement* robot = doc.FirstChildElement("robot");
-  if (!robot) throw ParseError(file, "<robot>", "no <robot> root element");
-
-  std::map<std::string, std::vector<Term>> from_transmission;
-  std::map<std::string, std::vector<Term>> from_mimic;
-  std::vector<const TiXmlElement*> transmissions;
-  collectTransmissions(robot, transmissions);
-  for (const TiXmlElement* t : transmissions) {
-    const std::string tname = t->Attribute("name") ? t->Attribute("name") : "";
-    for (const TiXmlElement* j = t->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
-      const char* jn = j->Attribute("name");
-      if (!jn) throw ParseError(file, "<transmission name=\"" + tname + "\">", "a <joint> without a name");
-      const std::string where = "<transmission name=\"" + tname + "\"> joint '" + jn + "'";
-      for (const TiXmlElement* d = j->FirstChildElement("depends_on"); d; d = d->NextSiblingElement("depends_on")) {
-        const char* on = d->Attribute("joint");
-        if (!on) throw ParseError(file, where, "<depends_on> without a joint attribute");
-        from_transmission[jn].push_back(
-            {on, number(d, "multiplier", 1.0, file, where), number(d, "offset", 0.0, file, where)});
-      }
-    }
-  }
-  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
-    const TiXmlElement* mimic = j->FirstChildElement("mimic");
-    const char* jn = j->Attribute("name");
-    if (!mimic || !jn) continue;
-    const std::string where = std::string("joint '") + jn + "' <mimic>";
-    const char* on = mimic->Attribute("joint");
-    if (!on) throw ParseError(file, where, "no joint attribute");
-    from_mimic[jn].push_back(
-        {on, number(mimic, "multiplier", 1.0, file, where), number(mimic, "offset", 0.0, file, where)});
-  }
+  checkJoints(spec, source_file, who);
+  const Couplings couplings = readCouplings(file);
 
   const int nn = n();
   const int mm = m();
@@ -136,23 +181,15 @@ TransmissionModule::TransmissionModule(const ModuleSpec& spec, const std::string
     const std::string& j = spec.spanning_tree[i];
     const int yi = indexOf(spec.independent, j);
     if (yi >= 0) {
-      if (from_transmission.contains(j) || from_mimic.contains(j)) {
+      if (couplings.from_transmission.contains(j) || couplings.from_mimic.contains(j)) {
+        // A load-time note, at most once per module joint: not worth an append chain.
+        // NOLINTNEXTLINE(performance-inefficient-string-concatenation)
         notes_.push_back(who + ": independent joint '" + j + "' also has a coupling in " + file + "; it is ignored");
       }
       G_(i, yi) = 1.0;
       continue;
     }
-    const auto t = from_transmission.find(j);
-    const auto mi = from_mimic.find(j);
-    const std::vector<Term>* terms = t != from_transmission.end() ? &t->second
-                                     : mi != from_mimic.end()     ? &mi->second
-                                                                  : nullptr;
-    if (!terms) {
-      throw ModelError(file, who,
-                       "joint '" + j + "' is neither independent nor coupled (no <transmission> <joint name=\"" + j +
-                           "\"> with <depends_on> and no <mimic>)");
-    }
-    for (const Term& term : *terms) {
+    for (const Term& term : termsOf(couplings, j, file, who)) {
       const int on = indexOf(spec.independent, term.on);
       if (on < 0) {
         throw ModelError(

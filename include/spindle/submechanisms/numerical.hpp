@@ -83,6 +83,11 @@ class NumericalModule final : public Submechanism {
 
  private:
   struct Work;
+  // The steps of the constructor, in this order (`who` names the module in messages).
+  void loadModel(const std::string& tree_urdf, const std::string& who);
+  void indexJoints(const std::string& who);
+  void buildCuts(const std::string& who);
+  void holdUndeterminedJoints(const VectorX& q0, const std::string& who);
   void evaluate(Work& w, const VectorX& q, bool with_jacobian) const;
   /// w.k = −K̇ q̇ at w.qm (set by evaluate) and q̇ = w.qd.
   void constraintBias(Work& w) const;
