@@ -117,48 +117,52 @@ struct Twist {
 //
 // kAngleBase[b][k] = (hi, lo) of atan c, π/2 − atan c, π − atan c, π/2 + atan c for c = k/8 (b: the
 // octant's reflection: |y| > |x| adds 1, x < 0 adds 2), computed to 50 digits.
-constexpr double kAngleBase[4][9][2] = {
-    // atan c
-    {{0.0, 0.0},
-     {0.12435499454676144, -3.1253241424539383e-18},
-     {0.24497866312686414, 1.0698755618734451e-17},
-     {0.35877067027057225, -2.4623815582638635e-17},
-     {0.4636476090008061, 2.2698777452961687e-17},
-     {0.5585993153435624, -5.4556305485916264e-18},
-     {0.6435011087932844, 1.5834785051444286e-17},
-     {0.7188299996216245, -2.1478388444456983e-17},
-     {0.7853981633974483, 3.061616997868383e-17}},
-    // π/2 − atan c
-    {{1.5707963267948966, 6.123233995736766e-17},
-     {1.446441332248135, 9.211323971545052e-17},
-     {1.3258176636680326, -8.824429373951136e-17},
-     {1.2120256565243244, 3.034500430874847e-17},
-     {1.1071487177940904, 9.40447137356638e-17},
-     {1.0121970114513341, 6.668797050595929e-17},
-     {0.9272952180016122, 4.5397554905923374e-17},
-     {0.8519663271732721, -2.831157406069101e-17},
-     {0.7853981633974483, 3.061616997868383e-17}},
-    // π − atan c
-    {{3.141592653589793, 1.2246467991473532e-16},
-     {3.017237659043032, -6.869902525221314e-17},
-     {2.896613990462929, 1.950326511428876e-16},
-     {2.782821983319221, 9.157734426611613e-17},
-     {2.677945044588987, 1.5527705369303147e-16},
-     {2.5829933382462307, 1.2792031046332694e-16},
-     {2.498091544796509, -4.392407599224622e-18},
-     {2.4227626539681686, 1.439430683591923e-16},
-     {2.356194490192345, 9.184850993605148e-17}},
-    // π/2 + atan c
-    {{1.5707963267948966, 6.123233995736766e-17},
-     {1.695151321341658, 3.0351440199284805e-17},
-     {1.8157749899217608, -1.133563127078463e-17},
-     {1.9295669970654687, 9.211967560598685e-17},
-     {2.0344439357957027, 2.841996617907152e-17},
-     {2.129395642138459, 5.577670940877603e-17},
-     {2.214297435588181, 1.880894274713276e-16},
-     {2.289626326416521, 3.975395151291068e-17},
-     {2.356194490192345, 9.184850993605148e-17}},
+struct HiLo {
+  double hi;
+  double lo;
 };
+constexpr std::array<std::array<HiLo, 9>, 4> kAngleBase = {{
+    // atan c
+    {{{0.0, 0.0},
+      {0.12435499454676144, -3.1253241424539383e-18},
+      {0.24497866312686414, 1.0698755618734451e-17},
+      {0.35877067027057225, -2.4623815582638635e-17},
+      {0.4636476090008061, 2.2698777452961687e-17},
+      {0.5585993153435624, -5.4556305485916264e-18},
+      {0.6435011087932844, 1.5834785051444286e-17},
+      {0.7188299996216245, -2.1478388444456983e-17},
+      {0.7853981633974483, 3.061616997868383e-17}}},
+    // π/2 − atan c
+    {{{1.5707963267948966, 6.123233995736766e-17},
+      {1.446441332248135, 9.211323971545052e-17},
+      {1.3258176636680326, -8.824429373951136e-17},
+      {1.2120256565243244, 3.034500430874847e-17},
+      {1.1071487177940904, 9.40447137356638e-17},
+      {1.0121970114513341, 6.668797050595929e-17},
+      {0.9272952180016122, 4.5397554905923374e-17},
+      {0.8519663271732721, -2.831157406069101e-17},
+      {0.7853981633974483, 3.061616997868383e-17}}},
+    // π − atan c
+    {{{3.141592653589793, 1.2246467991473532e-16},
+      {3.017237659043032, -6.869902525221314e-17},
+      {2.896613990462929, 1.950326511428876e-16},
+      {2.782821983319221, 9.157734426611613e-17},
+      {2.677945044588987, 1.5527705369303147e-16},
+      {2.5829933382462307, 1.2792031046332694e-16},
+      {2.498091544796509, -4.392407599224622e-18},
+      {2.4227626539681686, 1.439430683591923e-16},
+      {2.356194490192345, 9.184850993605148e-17}}},
+    // π/2 + atan c
+    {{{1.5707963267948966, 6.123233995736766e-17},
+      {1.695151321341658, 3.0351440199284805e-17},
+      {1.8157749899217608, -1.133563127078463e-17},
+      {1.9295669970654687, 9.211967560598685e-17},
+      {2.0344439357957027, 2.841996617907152e-17},
+      {2.129395642138459, 5.577670940877603e-17},
+      {2.214297435588181, 1.880894274713276e-16},
+      {2.289626326416521, 3.975395151291068e-17},
+      {2.356194490192345, 9.184850993605148e-17}}},
+}};
 
 double angleOf(double y, double x) {
 #if defined(__FP_FAST_FMA)
@@ -188,10 +192,10 @@ double angleOf(double y, double x) {
   const double v = sign * u;
   const double v_lo = sign * (u_lo + u * (s * q));
   // hi + v exactly as r0 + e0 (Fast2Sum: |hi| ≥ |v|), then the small terms.
-  const double hi = kAngleBase[b][k][0];
+  const double hi = kAngleBase[b][k].hi;
   const double r0 = hi + v;
   const double e0 = (hi - r0) + v;
-  const double r = r0 + (e0 + (kAngleBase[b][k][1] + v_lo));
+  const double r = r0 + (e0 + (kAngleBase[b][k].lo + v_lo));
   return std::signbit(y) ? -r : r;
 #else
   return std::atan2(y, x);
@@ -218,7 +222,8 @@ struct Sprr2u1Module::LegState {
   V3 m, t, tau, k, rod;
   double length = 0.0, stroke = 0.0;
   // The S joint: b_j = atan2(sin_b[j], cos_b[j]) (unnormalised: the arguments of angleAbout).
-  double sin_b[2] = {0.0, 0.0}, cos_b[2] = {1.0, 1.0};
+  std::array<double, 2> sin_b{0.0, 0.0};
+  std::array<double, 2> cos_b{1.0, 1.0};
   // The rod: world axes w1, w2 (revolutes), w3 (rod), the inverse of the leg Jacobian
   // J = [w1 × (k − s), w2 × (k − s), w3] at the rod end, and J⁻¹ (r t) (the leg rates for a unit
   // E rate).
@@ -271,6 +276,15 @@ struct Sprr2u1Module::LegState {
     w3 = w3 + delta * cross(w_rod, w3);
     w2 = w2 + d1 * cross(w1, w2);
   }
+};
+
+// The Newton polish of one leg's rod-end condition (solveLegs).
+struct Sprr2u1Module::Polish {
+  bool active = false;
+  bool fresh = true;     // J and den belong to the current β
+  bool resolve = false;  // the S joint is to be solved at the new β
+  double f_last = 0.0;
+  double moved = 0.0;  // β − β at the last legJacobian
 };
 
 Sprr2u1Module::Pose Sprr2u1Module::footPose(const Vector2& y) const {
@@ -406,16 +420,8 @@ const char* Sprr2u1Module::placeCircle(const Leg& leg, const Pose& foot, LegStat
 }
 
 const char* Sprr2u1Module::solveLegs(const Pose& foot, std::array<LegState, 2>& l) const {
-  // The legs are independent; solved stage by stage, side by side, so that their (long, latency
-  // bound) chains of square roots and divisions overlap.
-  for (int i = 0; i < 2; ++i) {
-    if (const char* why = placeCircle(legs_[i], foot, l[i])) return why;
-  }
-  for (int i = 0; i < 2; ++i) {
-    if (const char* why = pointRod(legs_[i], l[i])) return why;
-  }
-  for (int i = 0; i < 2; ++i) {
-    if (const char* why = legJacobian(legs_[i], l[i])) return why;
+  if (const char* why = closedFormLegs(foot, l)) {
+    return why;
   }
   // A rod axis that misses s: Newton on w3·τ = 0 from the closed form (its error is the tilt).
   // The steps divide by den of the closed form (a chord method), which changes with β by about
@@ -423,75 +429,123 @@ const char* Sprr2u1Module::solveLegs(const Pose& foot, std::array<LegState, 2>& 
   // (a large tilt), and at the solution for the rates. On the published URDFs f goes
   // 1.2e-4 → 4.8e-13 → 1e-17: one step solves the leg again, the second (4e-13 rad) moves it by
   // its rates.
-  bool polish[2] = {!legs_[0].rod_through_s, !legs_[1].rod_through_s};
-  bool fresh[2] = {true, true};  // J and den belong to the current β
-  double f_last[2] = {0.0, 0.0};
-  double moved[2] = {0.0, 0.0};      // β − β at the last legJacobian
-  bool resolve[2] = {false, false};  // the S joint is to be solved at the new β
-  for (int it = 0; it < 8 && (polish[0] || polish[1]); ++it) {
+  std::array<Polish, 2> polish;
+  for (int i = 0; i < 2; ++i) {
+    polish[i].active = !legs_[i].rod_through_s;
+  }
+  if (const char* why = polishLegs(l, polish)) {
+    return why;
+  }
+  return finishPolish(l, polish);
+}
+
+const char* Sprr2u1Module::closedFormLegs(const Pose& foot, std::array<LegState, 2>& l) const {
+  // The legs are independent; solved stage by stage, side by side, so that their (long, latency
+  // bound) chains of square roots and divisions overlap.
+  for (int i = 0; i < 2; ++i) {
+    if (const char* why = placeCircle(legs_[i], foot, l[i])) {
+      return why;
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (const char* why = pointRod(legs_[i], l[i])) {
+      return why;
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (const char* why = legJacobian(legs_[i], l[i])) {
+      return why;
+    }
+  }
+  return nullptr;
+}
+
+const char* Sprr2u1Module::polishLegs(std::array<LegState, 2>& l, std::array<Polish, 2>& polish) const {
+  for (int it = 0; it < 8 && (polish[0].active || polish[1].active); ++it) {
     for (int i = 0; i < 2; ++i) {
-      if (!polish[i]) continue;
-      LegState& li = l[i];
-      // f is the cosine between two unit vectors: 1e-14 is its rounding floor, where Newton's
-      // quadratic convergence stops paying (1e-15 is never reached, costing all 8 iterations).
-      const double f = dot(li.w3, li.tau);
-      if (std::abs(f) <= 1e-14) {
-        polish[i] = false;
+      if (!polish[i].active) {
         continue;
       }
-      if (!std::isfinite(f)) {
-        // The S joint has collapsed since the last legJacobian, which tells how.
-        if (const char* why = legJacobian(legs_[i], li)) return why;
-        return "the rod-end condition did not converge";
-      }
-      if (!fresh[i] && std::abs(f) > 1e-2 * std::abs(f_last[i])) {
-        if (const char* why = legJacobian(legs_[i], li)) return why;
-        moved[i] = 0.0;
-      }
-      f_last[i] = f;
-      fresh[i] = false;
-      // β ← β − f / den, by the addition theorem; a step so small that the first order is exact
-      // (the second order, and the change of x_E since legJacobian, below 1e-16) moves the leg
-      // by its rates instead of solving it again.
-      const double step = -f * li.inv_den;
-      const bool tiny_step = std::abs(step) * (std::abs(moved[i]) + std::abs(step)) < 1e-16;
-      moved[i] += step;
-      if (tiny_step) {
-        li.advance(step, legs_[i].r);
-        resolve[i] = false;
-        continue;
-      }
-      resolve[i] = true;
-      double cs = 0.0;
-      double sn = 0.0;
-      if (std::abs(step) < 1e-3) {
-        // The polish's steps are of the order of the tilt: Taylor to below rounding (|step|⁵/120,
-        // |step|⁶/720 < 1e-17).
-        const double s2 = step * step;
-        sn = step * (1.0 - s2 * (1.0 / 6.0));
-        cs = 1.0 - s2 * (0.5 - s2 * (1.0 / 24.0));
-      } else {
-        cs = std::cos(step);
-        sn = std::sin(step);
-      }
-      if (const char* why =
-              placeRodEnd(legs_[i], li.cos_beta * cs - li.sin_beta * sn, li.sin_beta * cs + li.cos_beta * sn, li)) {
+      if (const char* why = polishStep(legs_[i], l[i], polish[i])) {
         return why;
       }
     }
     for (int i = 0; i < 2; ++i) {
-      if (!polish[i] || !resolve[i]) continue;
-      if (const char* why = pointRod(legs_[i], l[i])) return why;
+      if (!polish[i].active || !polish[i].resolve) {
+        continue;
+      }
+      if (const char* why = pointRod(legs_[i], l[i])) {
+        return why;
+      }
+    }
+  }
+  return nullptr;
+}
+
+const char* Sprr2u1Module::finishPolish(std::array<LegState, 2>& l, const std::array<Polish, 2>& polish) const {
+  for (int i = 0; i < 2; ++i) {
+    if (polish[i].active && !(std::abs(dot(l[i].w3, l[i].tau)) <= 1e-13)) {
+      return "the rod-end condition did not converge";
     }
   }
   for (int i = 0; i < 2; ++i) {
-    if (polish[i] && !(std::abs(dot(l[i].w3, l[i].tau)) <= 1e-13)) return "the rod-end condition did not converge";
-  }
-  for (int i = 0; i < 2; ++i) {
-    if (fresh[i]) continue;
-    if (const char* why = legJacobian(legs_[i], l[i])) return why;
+    if (polish[i].fresh) {
+      continue;
+    }
+    if (const char* why = legJacobian(legs_[i], l[i])) {
+      return why;
+    }
   }
   return nullptr;
+}
+
+const char* Sprr2u1Module::polishStep(const Leg& leg, LegState& l, Polish& state) const {
+  // f is the cosine between two unit vectors: 1e-14 is its rounding floor, where Newton's
+  // quadratic convergence stops paying (1e-15 is never reached, costing all 8 iterations).
+  const double f = dot(l.w3, l.tau);
+  if (std::abs(f) <= 1e-14) {
+    state.active = false;
+    return nullptr;
+  }
+  if (!std::isfinite(f)) {
+    // The S joint has collapsed since the last legJacobian, which tells how.
+    if (const char* why = legJacobian(leg, l)) {
+      return why;
+    }
+    return "the rod-end condition did not converge";
+  }
+  if (!state.fresh && std::abs(f) > 1e-2 * std::abs(state.f_last)) {
+    if (const char* why = legJacobian(leg, l)) {
+      return why;
+    }
+    state.moved = 0.0;
+  }
+  state.f_last = f;
+  state.fresh = false;
+  // β ← β − f / den, by the addition theorem; a step so small that the first order is exact
+  // (the second order, and the change of x_E since legJacobian, below 1e-16) moves the leg
+  // by its rates instead of solving it again.
+  const double step = -f * l.inv_den;
+  const bool tiny_step = std::abs(step) * (std::abs(state.moved) + std::abs(step)) < 1e-16;
+  state.moved += step;
+  state.resolve = !tiny_step;
+  if (tiny_step) {
+    l.advance(step, leg.r);
+    return nullptr;
+  }
+  double cs = 0.0;
+  double sn = 0.0;
+  if (std::abs(step) < 1e-3) {
+    // The polish's steps are of the order of the tilt: Taylor to below rounding (|step|⁵/120,
+    // |step|⁶/720 < 1e-17).
+    const double s2 = step * step;
+    sn = step * (1.0 - s2 * (1.0 / 6.0));
+    cs = 1.0 - s2 * (0.5 - s2 * (1.0 / 24.0));
+  } else {
+    cs = std::cos(step);
+    sn = std::sin(step);
+  }
+  return placeRodEnd(leg, l.cos_beta * cs - l.sin_beta * sn, l.sin_beta * cs + l.cos_beta * sn, l);
 }
 
 const char* Sprr2u1Module::evaluateActuators(const Vector2& y, Vector2& u, Matrix2* A) const {
@@ -675,8 +729,9 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
   if (chains.size() != 2) bad("the root link must carry exactly two legs B_i1-B_i2-Act_i besides the roll joint");
 
   length_scale_ = 0.0;
-  for (const LegRoles& c : chains)
+  for (const LegRoles& c : chains) {
     length_scale_ = std::max(length_scale_, (data.oMi[c.act].p - data.oMi[c.b1].p).norm());
+  }
   if (!(length_scale_ > 0.0)) bad("the rods have zero length at q = 0");
 
   // The U axes must meet (the foot turns about a point).
@@ -848,8 +903,8 @@ void Sprr2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s)
     const Leg& leg = legs_[i];
     const LegState& l = legs[i];
     // G, column by column.
-    double e_dot[2];
-    V3 x[2];
+    std::array<double, 2> e_dot{};
+    std::array<V3, 2> x;
     for (int j = 0; j < 2; ++j) {
       l.rates(j == y_roll_ ? foot.xi_roll : foot.xi_pitch, e_dot[j], x[j]);
       G(leg.iE, j) = e_dot[j];

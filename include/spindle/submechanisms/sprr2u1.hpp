@@ -125,6 +125,7 @@ class Sprr2u1Module final : public Submechanism {
  private:
   struct Pose;
   struct LegState;
+  struct Polish;
   Pose footPose(const Eigen::Vector2d& y) const;
   // Each returns nullptr, or why y is outside the workspace.
   /// Places the rod end at angle β (cos β, sin β) on its circle; the stroke from its distance to s.
@@ -137,6 +138,13 @@ class Sprr2u1Module final : public Submechanism {
   const char* placeCircle(const Leg& leg, const Pose& foot, LegState& l) const;
   /// Both legs for the foot pose: closed-form β, then the S joint (and the polish).
   const char* solveLegs(const Pose& foot, std::array<LegState, 2>& l) const;
+  /// The stages of solveLegs: the closed form of both legs, the Newton polish of the rod-end
+  /// condition, and its convergence check with the final leg Jacobians.
+  const char* closedFormLegs(const Pose& foot, std::array<LegState, 2>& l) const;
+  const char* polishLegs(std::array<LegState, 2>& l, std::array<Polish, 2>& polish) const;
+  const char* finishPolish(std::array<LegState, 2>& l, const std::array<Polish, 2>& polish) const;
+  /// One Newton step of the rod-end condition of a leg whose rod axis misses s.
+  const char* polishStep(const Leg& leg, LegState& l, Polish& state) const;
   /// u (and A = ∂u/∂y if asked) for y; nullptr, or why y is outside the workspace.
   const char* evaluateActuators(const Eigen::Vector2d& y, Eigen::Vector2d& u, Eigen::Matrix2d* A) const;
   /// Newton from y with at most max_iterations steps; nullptr, or why it did not converge.
