@@ -4,6 +4,7 @@
 #include <string>
 
 #include "small_inverse.hpp"
+#include "small_products.hpp"
 #include "spindle/algorithms/center_of_mass.hpp"
 #include "spindle/algorithms/crba.hpp"
 #include "spindle/algorithms/jacobian.hpp"
@@ -30,8 +31,8 @@ void factorActuatorJacobians(const HybridModel& model, HybridData& data) {
     }
     // A relative condition number cannot see a 1×1 G_u go to zero: also compare G_u⁻¹ with the
     // scale of the module's own G (the lambda's dead centre has G_u → 0 while G stays finite).
-    const double inv_norm = data.Gu_solve[i].cwiseAbs().colwise().sum().maxCoeff();
-    const double g_scale = std::max(1.0, data.modules[i].G.cwiseAbs().maxCoeff());
+    const double inv_norm = detail::oneNormSmall(data.Gu_solve[i]);
+    const double g_scale = std::max(1.0, detail::maxAbsSmall(data.modules[i].G));
     if (!(rc > 1e-12) || !(inv_norm * g_scale * 1e-6 < 1.0)) {
       throw NumericalError(model.submechanism_file, "module '" + mod.spec().label() + "'",
                            "actuator Jacobian G_u is singular (reciprocal condition " + std::to_string(rc) +
@@ -47,8 +48,8 @@ void actuatorForces(const HybridModel& model, HybridData& data) {
   for (int i = 0; i < model.moduleCount(); ++i) {
     const Submechanism& mod = *model.modules[i];
     if (mod.p() == 0) continue;
-    data.tau_u.segment(model.u_offset[i], mod.p()).noalias() =
-        data.Gu_solve[i].transpose() * data.tau_y.segment(model.yd_offset[i], mod.m());
+    detail::multiplyTransposedSmall(data.Gu_solve[i], data.tau_y.segment(model.yd_offset[i], mod.m()),
+                                    data.tau_u.segment(model.u_offset[i], mod.p()));
   }
 }
 
@@ -63,7 +64,7 @@ void rightSolveGu(HybridData& data, int i, int mi, Block&& X) {
 // ẏ_i = G_u,i⁻¹ x for an actuated module (x has p entries; least squares if p > m).
 template <typename X, typename Y>
 void solveActuated(HybridData& data, int i, const X& x, Y&& out) {
-  out.noalias() = data.Gu_solve[i] * x;
+  detail::multiplySmall(data.Gu_solve[i], x, out);
 }
 
 void closeLoops(const HybridModel& model, HybridData& data, ConstVectorRef y, ConstVectorRef yd) {
@@ -90,8 +91,8 @@ void propagate(const HybridModel& model, HybridData& data, ConstVectorRef ydd) {
     const auto yddi = ydd.segment(model.yd_offset[i], mod.m());
     auto qd = data.qd.segment(model.v_offset[i], mod.n());
     auto qdd = data.qdd.segment(model.v_offset[i], mod.n());
-    qd.noalias() = s.G * ydi;
-    qdd.noalias() = s.G * yddi;
+    detail::multiplySmall(s.G, ydi, qd);
+    detail::multiplySmall(s.G, yddi, qdd);
     qdd += s.g;
     for (int r = 0; r < mod.p(); ++r) {
       const int a = mod.activeIndex()[r];
@@ -107,8 +108,8 @@ void propagate(const HybridModel& model, HybridData& data, ConstVectorRef ydd) {
 void projectToIndependent(const HybridModel& model, HybridData& data, const VectorX& tau, VectorX& tau_y) {
   for (int i = 0; i < model.moduleCount(); ++i) {
     const Submechanism& mod = *model.modules[i];
-    tau_y.segment(model.yd_offset[i], mod.m()).noalias() =
-        data.modules[i].G.transpose() * tau.segment(model.v_offset[i], mod.n());
+    detail::multiplyTransposedSmall(data.modules[i].G, tau.segment(model.v_offset[i], mod.n()),
+                                    tau_y.segment(model.yd_offset[i], mod.m()));
   }
 }
 
@@ -132,7 +133,8 @@ void solveForwardDynamics(const HybridModel& model, HybridData& data, ConstVecto
   closeLoops(model, data, y, yd);
   for (int i = 0; i < model.moduleCount(); ++i) {
     const Submechanism& mod = *model.modules[i];
-    data.qd.segment(model.v_offset[i], mod.n()).noalias() = data.modules[i].G * yd.segment(model.yd_offset[i], mod.m());
+    detail::multiplySmall(data.modules[i].G, yd.segment(model.yd_offset[i], mod.m()),
+                          data.qd.segment(model.v_offset[i], mod.n()));
     data.qdd.segment(model.v_offset[i], mod.n()) = data.modules[i].g;  // q̈ at ÿ = 0
   }
   crba(model.tree, data.tree, data.q);
@@ -216,7 +218,7 @@ void forwardDynamics(const HybridModel& model, HybridData& data, ConstVectorRef 
     if (mod.p() == 0) {
       ty.setZero();
     } else {
-      ty.noalias() = data.modules[i].Gu.transpose() * tau_u.segment(model.u_offset[i], mod.p());
+      detail::multiplyTransposedSmall(data.modules[i].Gu, tau_u.segment(model.u_offset[i], mod.p()), ty);
     }
   }
   data.tau_u = tau_u;

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "../spatial/sin_cos.hpp"
 #include "spindle/error.hpp"
 #include "spindle/io/urdf.hpp"
 
@@ -199,8 +200,9 @@ void RrprModule::closeAt(double theta, double theta_dot, ModuleState& s) const {
   if (!std::isfinite(theta) || !std::isfinite(theta_dot)) {
     throwOutside("crank angle y = " + str(theta) + " rad (velocity " + str(theta_dot) + ") is not finite");
   }
-  const double c = std::cos(theta);
-  const double sn = std::sin(theta);
+  double sn = 0.0;
+  double c = 1.0;
+  detail::sinCos(theta, sn, c);
   const Vector2 p = geo.c0 + geo.c1 * c + geo.c2 * sn;  // P − B and its θ-derivatives
   const Vector2 p1 = geo.c2 * c - geo.c1 * sn;
   const Vector2 p2 = -(geo.c1 * c + geo.c2 * sn);
@@ -266,8 +268,9 @@ RrprModule::Reach RrprModule::crankAngles(double u, std::array<double, 2>& theta
     double t = psi + (k == 0 ? ref_branch_ : -ref_branch_) * alpha;
     bool done = false;
     for (int it = 0; it < 6 && !done; ++it) {
-      const double c = std::cos(t);
-      const double sn = std::sin(t);
+      double sn = 0.0;
+      double c = 1.0;
+      detail::sinCos(t, sn, c);
       const Vector2 p = geo.c0 + geo.c1 * c + geo.c2 * sn;
       const double slope = 2.0 * p.dot(geo.c2 * c - geo.c1 * sn);
       if (slope == 0.0) break;

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "../spatial/sin_cos.hpp"
 #include "spindle/algorithms/kinematics.hpp"
 #include "spindle/error.hpp"
 #include "spindle/io/urdf.hpp"
@@ -293,8 +294,9 @@ Sprr2u1Module::Pose Sprr2u1Module::footPose(const Vector2& y) const {
   const double pitch = y[y_pitch_];
   // The pitch joint frame X_roll.R Rot(a_roll, θ) X_pitch.R, its origin and the pitch axis are
   // linear in (cos θ, sin θ, 1 − cos θ): Rot(a, θ) = cos θ I + sin θ [a]× + (1 − cos θ) a aᵀ.
-  const double c = std::cos(roll);
-  const double sn = std::sin(roll);
+  double sn = 0.0;
+  double c = 1.0;
+  detail::sinCos(roll, sn, c);
   const double v = 1.0 - c;
   const auto mix = [&](const V3& k0, const V3& k1, const V3& k2) { return c * k0 + sn * k1 + v * k2; };
   const M3 K0(roll_frame_[0]);
@@ -302,7 +304,10 @@ Sprr2u1Module::Pose Sprr2u1Module::footPose(const Vector2& y) const {
   const M3 K2(roll_frame_[2]);
   const M3 R_pitch_joint(mix(K0.r0, K1.r0, K2.r0), mix(K0.r1, K1.r1, K2.r1), mix(K0.r2, K1.r2, K2.r2));
   const V3 p_pitch = V3(X_roll_.p) + mix(V3(roll_origin_[0]), V3(roll_origin_[1]), V3(roll_origin_[2]));
-  f.R = R_pitch_joint * rotation(V3(a_pitch_), std::cos(pitch), std::sin(pitch));
+  double sin_pitch = 0.0;
+  double cos_pitch = 1.0;
+  detail::sinCos(pitch, sin_pitch, cos_pitch);
+  f.R = R_pitch_joint * rotation(V3(a_pitch_), cos_pitch, sin_pitch);
   f.p = p_pitch;
   f.xi_roll = {V3(xi_roll_.w), V3(xi_roll_.v)};
   f.xi_pitch = revoluteTwist(mix(V3(roll_axis_[0]), V3(roll_axis_[1]), V3(roll_axis_[2])), p_pitch);
