@@ -113,18 +113,20 @@ void projectToIndependent(const HybridModel& model, HybridData& data, const Vect
   }
 }
 
-// H_y = Gᵀ M G from data.tree.M, using only the blocks of G.
+// H_y = Gᵀ M G from data.tree.M, using only the blocks of G: M G column block by column block,
+// then H_y(i-rows, c) = G_iᵀ (M G)(i-rows, c) as dot products of contiguous column segments.
 void assembleHy(const HybridModel& model, HybridData& data) {
   const MatrixX& M = data.tree.M;
   for (int j = 0; j < model.moduleCount(); ++j) {
-    const Submechanism& mj = *model.modules[j];
-    data.MG.middleCols(model.yd_offset[j], mj.m()).noalias() =
-        M.middleCols(model.v_offset[j], mj.n()) * data.modules[j].G;
+    detail::multiplyColumnBlock(M, model.v_offset[j], data.modules[j].G, data.MG, model.yd_offset[j]);
   }
-  for (int i = 0; i < model.moduleCount(); ++i) {
-    const Submechanism& mi = *model.modules[i];
-    data.Hy.middleRows(model.yd_offset[i], mi.m()).noalias() =
-        data.modules[i].G.transpose() * data.MG.middleRows(model.v_offset[i], mi.n());
+  for (Eigen::Index c = 0; c < model.m; ++c) {
+    for (int i = 0; i < model.moduleCount(); ++i) {
+      const MatrixX& G = data.modules[i].G;
+      for (Eigen::Index k = 0; k < G.cols(); ++k) {
+        data.Hy(model.yd_offset[i] + k, c) = detail::columnDot(G, k, data.MG, model.v_offset[i], c);
+      }
+    }
   }
 }
 

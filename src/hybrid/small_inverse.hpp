@@ -9,6 +9,32 @@
 
 namespace spindle::detail {
 
+/// The closed forms of invertSmall for 1×1 and 2×2 matrices.
+template <typename MA, typename MI>
+double invert1x1(const MA& A, MI& inv) {
+  const double a = A(0, 0);
+  inv(0, 0) = 1.0 / a;
+  return std::abs(a) > 0.0 && std::isfinite(inv(0, 0)) ? 1.0 : 0.0;
+}
+
+template <typename MA, typename MI>
+double invert2x2(const MA& A, MI& inv) {
+  const double a = A(0, 0);
+  const double b = A(0, 1);
+  const double c = A(1, 0);
+  const double d = A(1, 1);
+  const double det = a * d - b * c;
+  if (!(std::abs(det) > 0.0)) return 0.0;
+  const double s = 1.0 / det;
+  inv(0, 0) = d * s;
+  inv(0, 1) = -b * s;
+  inv(1, 0) = -c * s;
+  inv(1, 1) = a * s;
+  const double na = std::max(std::abs(a) + std::abs(c), std::abs(b) + std::abs(d));
+  const double ni = std::max(std::abs(d) + std::abs(c), std::abs(b) + std::abs(a)) * std::abs(s);
+  return (na > 0.0 && ni > 0.0 && std::isfinite(ni)) ? 1.0 / (na * ni) : 0.0;
+}
+
 /// inv = A⁻¹ by Gauss–Jordan elimination with partial pivoting; `work` must have A's size and is
 /// overwritten. Returns the reciprocal 1-norm condition number 1/(‖A‖₁‖A⁻¹‖₁), 0 if A is singular.
 template <typename MA, typename MI, typename MW>
@@ -16,27 +42,8 @@ double invertSmall(const MA& A, MI& inv, MW& work) {
   const int n = static_cast<int>(A.rows());
   // The 1×1 and 2×2 G_u of the lambda modules and the ankles in closed form (the elimination's
   // loops and row swaps cost several times the arithmetic there). Same condition number.
-  if (n == 1) {
-    const double a = A(0, 0);
-    inv(0, 0) = 1.0 / a;
-    return std::abs(a) > 0.0 && std::isfinite(inv(0, 0)) ? 1.0 : 0.0;
-  }
-  if (n == 2) {
-    const double a = A(0, 0);
-    const double b = A(0, 1);
-    const double c = A(1, 0);
-    const double d = A(1, 1);
-    const double det = a * d - b * c;
-    if (!(std::abs(det) > 0.0)) return 0.0;
-    const double s = 1.0 / det;
-    inv(0, 0) = d * s;
-    inv(0, 1) = -b * s;
-    inv(1, 0) = -c * s;
-    inv(1, 1) = a * s;
-    const double na = std::max(std::abs(a) + std::abs(c), std::abs(b) + std::abs(d));
-    const double ni = std::max(std::abs(d) + std::abs(c), std::abs(b) + std::abs(a)) * std::abs(s);
-    return (na > 0.0 && ni > 0.0 && std::isfinite(ni)) ? 1.0 / (na * ni) : 0.0;
-  }
+  if (n == 1) return invert1x1(A, inv);
+  if (n == 2) return invert2x2(A, inv);
   work = A;
   inv.setIdentity();
   for (int c = 0; c < n; ++c) {

@@ -1,9 +1,9 @@
 #pragma once
 // Products with the small blocks of one module (G_i is n_i×m_i with m_i ≤ 6, typically 1 or 2
-// columns). Eigen's dynamic-size GEMV kernels are built for large matrices: on these blocks their
-// set-up costs more than the arithmetic (perf: a fifth of the RH5 leg's inverse dynamics went to
-// the block products and the G_u inversions around one RNEA). Plain loops over the column-major
-// storage are exact in the same way (one rounding per multiply-add) and branch-free.
+// columns). Eigen's dynamic-size GEMV and GEMM kernels are built for large matrices: on these
+// blocks their dispatch and packing cost more than the arithmetic (perf: a fifth of the RH5 leg's
+// inverse dynamics went to the block products and the G_u inversions around one RNEA). Plain
+// loops are exact in the same way (one rounding per multiply-add).
 
 #include <algorithm>
 #include <array>
@@ -14,35 +14,33 @@
 
 namespace spindle::detail {
 
-/// out = A x (A column-major, out has A.rows() entries, x A.cols()). Row by row, each sum in a
-/// register: accumulating column by column into `out` makes every entry a chain of stores and
-/// reloads, since the compiler cannot prove that out does not alias A or x.
+/// out = A x (out has A.rows() entries, x A.cols()). Row by row, each sum in a register:
+/// accumulating column by column into `out` makes every entry a chain of stores and reloads,
+/// since the compiler cannot prove that out does not alias A or x.
 template <typename X, typename Out>
 inline void multiplySmall(const MatrixX& A, const X& x, Out&& out) {
   const Eigen::Index rows = A.rows();
   const Eigen::Index cols = A.cols();
-  const double* a = A.data();
   // One and two columns (serial joints, lambdas, ankles) without the inner loop.
   if (cols == 1) {
     const double x0 = x[0];
     for (Eigen::Index r = 0; r < rows; ++r) {
-      out[r] = a[r] * x0;
+      out[r] = A(r, 0) * x0;
     }
     return;
   }
   if (cols == 2) {
     const double x0 = x[0];
     const double x1 = x[1];
-    const double* a1 = a + rows;
     for (Eigen::Index r = 0; r < rows; ++r) {
-      out[r] = a[r] * x0 + a1[r] * x1;
+      out[r] = A(r, 0) * x0 + A(r, 1) * x1;
     }
     return;
   }
   for (Eigen::Index r = 0; r < rows; ++r) {
     double sum = 0.0;
     for (Eigen::Index c = 0; c < cols; ++c) {
-      sum += a[c * rows + r] * x[c];
+      sum += A(r, c) * x[c];
     }
     out[r] = sum;
   }
@@ -51,27 +49,44 @@ inline void multiplySmall(const MatrixX& A, const X& x, Out&& out) {
 /// out = Aᵀ x (out has A.cols() entries, x A.rows()).
 template <typename X, typename Out>
 inline void multiplyTransposedSmall(const MatrixX& A, const X& x, Out&& out) {
-  const Eigen::Index rows = A.rows();
-  const Eigen::Index cols = A.cols();
-  const double* a = A.data();
-  for (Eigen::Index c = 0; c < cols; ++c) {
-    const double* col = a + c * rows;
+  for (Eigen::Index c = 0; c < A.cols(); ++c) {
     double sum = 0.0;
-    for (Eigen::Index r = 0; r < rows; ++r) {
-      sum += col[r] * x[r];
+    for (Eigen::Index r = 0; r < A.rows(); ++r) {
+      sum += A(r, c) * x[r];
     }
     out[c] = sum;
   }
 }
 
-/// Largest column sum of |A| (the matrix 1-norm).
+/// Σ_l A(l, a) B(b0 + l, b): column a of A against a segment of column b of B.
+inline double columnDot(const MatrixX& A, Eigen::Index a, const MatrixX& B, Eigen::Index b0, Eigen::Index b) {
+  double sum = 0.0;
+  for (Eigen::Index l = 0; l < A.rows(); ++l) {
+    sum += A(l, a) * B(b0 + l, b);
+  }
+  return sum;
+}
+
+/// C.middleCols(c0, B.cols()) = A.middleCols(a0, B.rows()) B, column by column as sums of scaled
+/// columns of A (contiguous and vectorised; no GEMM dispatch for an 18×3 times 3×1 block).
+/// C must not be A.
+inline void multiplyColumnBlock(const MatrixX& A, Eigen::Index a0, const MatrixX& B, MatrixX& C, Eigen::Index c0) {
+  for (Eigen::Index k = 0; k < B.cols(); ++k) {
+    auto out = C.col(c0 + k);
+    out = A.col(a0) * B(0, k);
+    for (Eigen::Index l = 1; l < B.rows(); ++l) {
+      out += A.col(a0 + l) * B(l, k);
+    }
+  }
+}
+
+/// Largest column sum of |A| (the matrix 1-norm); NaN if A holds one.
 inline double oneNormSmall(const MatrixX& A) {
   double norm = 0.0;
-  const double* a = A.data();
   for (Eigen::Index c = 0; c < A.cols(); ++c) {
     double sum = 0.0;
     for (Eigen::Index r = 0; r < A.rows(); ++r) {
-      sum += std::abs(a[c * A.rows() + r]);
+      sum += std::abs(A(r, c));
     }
     norm = sum > norm || std::isnan(sum) ? sum : norm;
   }
@@ -83,18 +98,17 @@ inline double oneNormSmall(const MatrixX& A) {
 inline double maxAbsSmall(const MatrixX& A) {
   std::array<double, 4> m{0.0, 0.0, 0.0, 0.0};
   bool nan = false;
-  const double* a = A.data();
   const Eigen::Index size = A.size();
   Eigen::Index k = 0;
   for (; k + 4 <= size; k += 4) {
     for (int j = 0; j < 4; ++j) {
-      const double v = std::abs(a[k + j]);
+      const double v = std::abs(A(k + j));
       nan |= std::isnan(v);
       m[j] = std::max(m[j], v);
     }
   }
   for (; k < size; ++k) {
-    const double v = std::abs(a[k]);
+    const double v = std::abs(A(k));
     nan |= std::isnan(v);
     m[0] = std::max(m[0], v);
   }

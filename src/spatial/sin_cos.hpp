@@ -37,20 +37,15 @@ inline void sinCos(double x, double& s, double& c) {
   const unsigned quadrant = static_cast<unsigned>(bits) & 3U;
   const double r = ((x - k * kPiOver2Part1) - k * kPiOver2Part2) - k * kPiOver2Part3;
   const double r2 = r * r;
-  // Taylor coefficients (−1)ⁿ/(2n+1)! and (−1)ⁿ/(2n)!, in Horner form.
-  const double ps =
-      -1.0 / 6.0 +
-      r2 * (1.0 / 120.0 +
-            r2 * (-1.0 / 5040.0 +
-                  r2 * (1.0 / 362880.0 +
-                        r2 * (-1.0 / 39916800.0 + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0 +
-                                                                                   r2 * (1.0 / 355687428096000.0)))))));
-  const double pc =
-      1.0 / 24.0 +
-      r2 * (-1.0 / 720.0 +
-            r2 * (1.0 / 40320.0 +
-                  r2 * (-1.0 / 3628800.0 +
-                        r2 * (1.0 / 479001600.0 + r2 * (-1.0 / 87178291200.0 + r2 * (1.0 / 20922789888000.0))))));
+  // Taylor coefficients (−1)ⁿ/(2n+1)! and (−1)ⁿ/(2n)! in r², in Estrin's form: pairs, then pairs
+  // of pairs, so that the chain of dependent multiply-adds is three long instead of seven.
+  const double z2 = r2 * r2;
+  const double z4 = z2 * z2;
+  const double ps = ((-1.0 / 6.0 + r2 * (1.0 / 120.0)) + z2 * (-1.0 / 5040.0 + r2 * (1.0 / 362880.0))) +
+                    z4 * ((-1.0 / 39916800.0 + r2 * (1.0 / 6227020800.0)) +
+                          z2 * (-1.0 / 1307674368000.0 + r2 * (1.0 / 355687428096000.0)));
+  const double pc = ((1.0 / 24.0 + r2 * (-1.0 / 720.0)) + z2 * (1.0 / 40320.0 + r2 * (-1.0 / 3628800.0))) +
+                    z4 * ((1.0 / 479001600.0 + r2 * (-1.0 / 87178291200.0)) + z2 * (1.0 / 20922789888000.0));
   const double sin_r = r + r * r2 * ps;
   const double cos_r = 1.0 - 0.5 * r2 + r2 * r2 * pc;
   // Quadrants 1 and 3 swap sine and cosine; the signs follow the quadrant (selects, not branches:
