@@ -4,16 +4,14 @@
 
 #include <cmath>
 
-#include "../spatial/sin_cos.hpp"
 #include "spindle/model/data.hpp"
 
 namespace spindle::detail {
 
 /// Rotation about a unit axis by angle q (Rodrigues).
 inline Matrix3 axisRotation(const Vector3& a, double q) {
-  double s = 0.0;
-  double c = 1.0;
-  sinCos(q, s, c);
+  const double s = std::sin(q);
+  const double c = std::cos(q);
   const double t = 1.0 - c;
   Matrix3 R;
   R << c + t * a.x() * a.x(), t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),
@@ -42,10 +40,8 @@ inline void jointPlacement(const Model& model, Data& data, int i, const QVec& q)
       const int k = coordinateAxis(a);
       if (k >= 0) {
         // Most URDF axes are ±x, ±y or ±z: the rotation only mixes the other two columns of P.R.
-        double s = 0.0;
-        double c = 1.0;
-        sinCos(q[iq], s, c);
-        s *= a[k];
+        const double s = a[k] * std::sin(q[iq]);
+        const double c = std::cos(q[iq]);
         const int k1 = (k + 1) % 3;
         const int k2 = (k + 2) % 3;
         X.R.col(k1) = c * P.R.col(k1) + s * P.R.col(k2);

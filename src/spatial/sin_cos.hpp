@@ -1,16 +1,17 @@
 #pragma once
-// sin x and cos x of one joint angle together, inline. Every revolute joint of every tree pass
-// needs both; glibc's sincos costs about 13 ns a call on the benchmark machine (most of it saving
-// and restoring the rounding mode), a tenth of an 18-DOF RNEA, and as a call it cannot overlap
-// with the surrounding arithmetic.
+// sin x and cos x of one angle together, inline, for the closed-form loop closures (the lambda's
+// crank, the ankle's roll and pitch). glibc's sincos costs about 11–13 ns a call on the benchmark
+// machine, most of it saving and restoring the rounding mode; this one about 5 ns in throughput.
+// The tree algorithms keep std::sin/std::cos: inlined into their joint loop this code made the
+// ABA 15 % slower (measured A/B, interleaved), while the RNEA gained 2 %.
 //
 // Reduction: x = k π/2 + r, |r| ≤ π/4 (plus rounding), with π/2 split into three parts: the first
 // two have 33 significant bits, so k·P1 and k·P2 are exact for |k| < 2²⁰, and x − k·P1 is exact
 // by Sterbenz's lemma; the reduction carries about 119 bits of π/2. Then the Taylor series of sin
 // to r¹⁷ and of cos to r¹⁶, whose truncation errors at r = π/4 are below 1e-19 and 3e-18. The
-// result is within about one ulp of the exact value (tests/spatial/test_sin_cos.cpp measures it
-// against glibc). Beyond |x| = 10⁵ rad, and for infinities and NaN, it is std::sin and std::cos.
-// No fused multiply-add is required: the same code runs in the generic and the native builds.
+// result is within 2 ulp of the exact value, 1.6 measured (tests/spatial/test_sin_cos.cpp measures it
+// against glibc's long-double sinl/cosl). Beyond |x| = 10⁵ rad, and for infinities and NaN, it is std::sin and
+// std::cos. No fused multiply-add is required: the same code runs in the generic and the native builds.
 
 #include <cmath>
 #include <cstdint>
