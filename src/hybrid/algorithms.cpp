@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "close_loops.hpp"
 #include "small_inverse.hpp"
 #include "small_products.hpp"
 #include "spindle/algorithms/center_of_mass.hpp"
@@ -12,7 +13,28 @@
 
 namespace spindle {
 
+namespace detail {
+
+void closeLoops(const HybridModel& model, HybridData& data, ConstVectorRef y, ConstVectorRef yd) {
+  if (y.size() != model.nqy || yd.size() != model.m) {
+    throw Error(model.submechanism_file, "y/ẏ",
+                "expected " + std::to_string(model.nqy) + " positions and " + std::to_string(model.m) + " velocities");
+  }
+  for (int i = 0; i < model.moduleCount(); ++i) {
+    const Submechanism& mod = *model.modules[i];
+    ModuleState& s = data.modules[i];
+    mod.closure(y.segment(model.y_offset[i], mod.nqy()), yd.segment(model.yd_offset[i], mod.m()), s);
+    data.q.segment(model.q_offset[i], mod.nq()) = s.q;
+  }
+  data.y = y;
+  data.yd = yd;
+}
+
+}  // namespace detail
+
 namespace {
+
+using detail::closeLoops;
 
 // G_u,i⁻¹ (or, for redundant actuation p > m, the pseudo-inverse (G_uᵀG_u)⁻¹G_uᵀ) of every
 // actuated module into data.Gu_solve, rejecting actuation singularities.
@@ -65,21 +87,6 @@ void rightSolveGu(HybridData& data, int i, int mi, Block&& X) {
 template <typename X, typename Y>
 void solveActuated(HybridData& data, int i, const X& x, Y&& out) {
   detail::multiplySmall(data.Gu_solve[i], x, out);
-}
-
-void closeLoops(const HybridModel& model, HybridData& data, ConstVectorRef y, ConstVectorRef yd) {
-  if (y.size() != model.nqy || yd.size() != model.m) {
-    throw Error(model.submechanism_file, "y/ẏ",
-                "expected " + std::to_string(model.nqy) + " positions and " + std::to_string(model.m) + " velocities");
-  }
-  for (int i = 0; i < model.moduleCount(); ++i) {
-    const Submechanism& mod = *model.modules[i];
-    ModuleState& s = data.modules[i];
-    mod.closure(y.segment(model.y_offset[i], mod.nqy()), yd.segment(model.yd_offset[i], mod.m()), s);
-    data.q.segment(model.q_offset[i], mod.nq()) = s.q;
-  }
-  data.y = y;
-  data.yd = yd;
 }
 
 // q̇ = G ẏ, q̈ = G ÿ + g, u = Q q and derivatives, block by block.

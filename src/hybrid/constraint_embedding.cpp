@@ -5,6 +5,8 @@
 #include <string>
 
 #include "../algorithms/joint_calc.hpp"
+#include "close_loops.hpp"
+#include "small_products.hpp"
 #include "spindle/error.hpp"
 
 // Constraint-embedding forward dynamics (book §8.4). A parallel module is one node whose bodies
@@ -58,20 +60,14 @@ double choleskyInPlace(MatrixX& D) {
   return 1.0;
 }
 
+// The loop closure, then q̇ = G ẏ for the embedding's velocity pass.
 void closeLoops(const HybridModel& model, HybridData& data, ConstVectorRef y, ConstVectorRef yd) {
-  if (y.size() != model.nqy || yd.size() != model.m) {
-    throw Error(model.submechanism_file, "y/ẏ",
-                "expected " + std::to_string(model.nqy) + " positions and " + std::to_string(model.m) + " velocities");
-  }
+  detail::closeLoops(model, data, y, yd);
   for (int i = 0; i < model.moduleCount(); ++i) {
     const Submechanism& mod = *model.modules[i];
-    ModuleState& s = data.modules[i];
-    mod.closure(y.segment(model.y_offset[i], mod.nqy()), yd.segment(model.yd_offset[i], mod.m()), s);
-    data.q.segment(model.q_offset[i], mod.nq()) = s.q;
-    data.qd.segment(model.v_offset[i], mod.n()).noalias() = s.G * yd.segment(model.yd_offset[i], mod.m());
+    detail::multiplySmall(data.modules[i].G, yd.segment(model.yd_offset[i], mod.m()),
+                          data.qd.segment(model.v_offset[i], mod.n()));
   }
-  data.y = y;
-  data.yd = yd;
 }
 
 // First pass: poses, velocities, velocity products and rigid-body bias forces of every body; for
