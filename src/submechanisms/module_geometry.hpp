@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "spindle/error.hpp"
 #include "spindle/io/submechanism_file.hpp"
 #include "spindle/spatial/motion.hpp"
 
@@ -17,6 +18,22 @@ namespace spindle::detail {
 inline int indexOf(const std::vector<std::string>& list, const std::string& name) {
   const auto it = std::find(list.begin(), list.end(), name);
   return it == list.end() ? -1 : static_cast<int>(it - list.begin());
+}
+
+/// Every active and independent joint of a module must be one of its spanning-tree joints; a
+/// ModelError naming the submechanism file, the module and the joint otherwise.
+inline void requireJointsInSpanningTree(const ModuleSpec& spec, const std::string& source_file,
+                                        const std::string& who) {
+  for (const std::string& a : spec.active) {
+    if (indexOf(spec.spanning_tree, a) < 0) {
+      throw ModelError(source_file, who, "active joint '" + a + "' is not in its spanning tree");
+    }
+  }
+  for (const std::string& y : spec.independent) {
+    if (indexOf(spec.spanning_tree, y) < 0) {
+      throw ModelError(source_file, who, "independent joint '" + y + "' is not in its spanning tree");
+    }
+  }
 }
 
 /// A number for messages, with 12 significant digits.

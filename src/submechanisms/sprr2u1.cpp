@@ -643,16 +643,7 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
     throw ModelError(source_file, who,
                      "a 2-SPRR+1U module has two active joints (the rods), not " + count(spec.active));
   }
-  for (const std::string& a : spec.active) {
-    if (indexOf(spec.spanning_tree, a) < 0) {
-      throw ModelError(source_file, who, "active joint '" + a + "' is not in its spanning tree");
-    }
-  }
-  for (const std::string& y : spec.independent) {
-    if (indexOf(spec.spanning_tree, y) < 0) {
-      throw ModelError(source_file, who, "independent joint '" + y + "' is not in its spanning tree");
-    }
-  }
+  detail::requireJointsInSpanningTree(spec, source_file, who);
 
   // The file is the module URDF or a spanning tree that contains the module; the module's base is
   // the link that carries the roll joint, and only the module's joints are looked at.

@@ -184,16 +184,7 @@ Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_fil
   if (spec.active.size() != 2) {
     throw ModelError(source_file, who, "a 2-SPU+1U module has two active joints (the rods), not " + count(spec.active));
   }
-  for (const std::string& a : spec.active) {
-    if (indexOf(spec.spanning_tree, a) < 0) {
-      throw ModelError(source_file, who, "active joint '" + a + "' is not in its spanning tree");
-    }
-  }
-  for (const std::string& y : spec.independent) {
-    if (indexOf(spec.spanning_tree, y) < 0) {
-      throw ModelError(source_file, who, "independent joint '" + y + "' is not in its spanning tree");
-    }
-  }
+  detail::requireJointsInSpanningTree(spec, source_file, who);
 
   const Model model = loadUrdf(file);
   const auto bad = [&](const std::string& reason) { throw ModelError(file, who, reason + "; not a 2-SPU+1U"); };

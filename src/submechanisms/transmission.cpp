@@ -117,16 +117,7 @@ Couplings readCouplings(const std::string& file) {
 
 // The module's joint names must name its own independent/active joints, and 1-DOF joints of the URDF.
 void checkJoints(const ModuleSpec& spec, const std::string& source_file, const std::string& who) {
-  for (const std::string& a : spec.active) {
-    if (indexOf(spec.spanning_tree, a) < 0) {
-      throw ModelError(source_file, who, "active joint '" + a + "' is not in its spanning tree");
-    }
-  }
-  for (const std::string& y : spec.independent) {
-    if (indexOf(spec.spanning_tree, y) < 0) {
-      throw ModelError(source_file, who, "independent joint '" + y + "' is not in its spanning tree");
-    }
-  }
+  detail::requireJointsInSpanningTree(spec, source_file, who);
 
   // Every module joint must be a 1-DOF joint of the URDF.
   const std::string& file = spec.file_path;
