@@ -16,7 +16,7 @@ function(spindle_test name)
 endfunction()
 
 # One executable per directory of test sources.
-foreach(suite spatial io algorithms submechanisms hybrid threads)
+foreach(suite spatial io algorithms submechanisms hybrid analysis threads)
   file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
   if(suite_sources)
     spindle_test(test_${suite} ${suite_sources})

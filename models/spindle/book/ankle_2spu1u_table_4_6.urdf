@@ -1,0 +1,19 @@
+<robot name="ankle_2spu1u_table_4_6">
+  <link name="Base"><inertial><origin xyz="0.0 0.0 0.0" rpy="0 0 0"/><mass value="1.0"/><inertia ixx="0.00016" ixy="0" ixz="0" iyy="0.00016" iyz="0" izz="0.00016"/></inertial></link>
+  <link name="Cross"><inertial><origin xyz="0.0 0.0 0.0" rpy="0 0 0"/><mass value="0.05"/><inertia ixx="8e-06" ixy="0" ixz="0" iyy="8e-06" iyz="0" izz="8e-06"/></inertial></link>
+  <link name="Platform"><inertial><origin xyz="0.0 0.0 0.0" rpy="0 0 0"/><mass value="0.6"/><inertia ixx="9.6e-05" ixy="0" ixz="0" iyy="9.6e-05" iyz="0" izz="9.6e-05"/></inertial></link>
+  <joint name="Roll" type="revolute"><parent link="Base"/><child link="Cross"/><origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0"/><axis xyz="1.0 0.0 0.0"/><limit lower="-0.9948376736" upper="0.9948376736" effort="0" velocity="0"/></joint>
+  <joint name="Pitch" type="revolute"><parent link="Cross"/><child link="Platform"/><origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0"/><axis xyz="0.0 1.0 0.0"/><limit lower="-0.8988445648" upper="0.7853981634" effort="0" velocity="0"/></joint>
+  <link name="Ball1"><inertial><origin xyz="0.0 0.0 0.0" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="3.2e-06" ixy="0" ixz="0" iyy="3.2e-06" iyz="0" izz="3.2e-06"/></inertial></link>
+  <link name="Cylinder1"><inertial><origin xyz="0.0 0.0 0.1182123532631" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="4.8e-05" ixy="0" ixz="0" iyy="4.8e-05" iyz="0" izz="4.8e-05"/></inertial></link>
+  <link name="Rod1"><inertial><origin xyz="0.0 0.0 -0.088659264947325" rpy="0 0 0"/><mass value="0.14"/><inertia ixx="2.24e-05" ixy="0" ixz="0" iyy="2.24e-05" iyz="0" izz="2.24e-05"/></inertial></link>
+  <joint name="S11" type="revolute"><parent link="Base"/><child link="Ball1"/><origin xyz="-0.0223 0.025 0.29127" rpy="3.090814718722556 -0.162324675831473 3.141592653589793"/><axis xyz="1.0 0.0 0.0"/><limit lower="-1.2" upper="1.2" effort="0" velocity="0"/></joint>
+  <joint name="S12" type="revolute"><parent link="Ball1"/><child link="Cylinder1"/><origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0"/><axis xyz="0.0 1.0 0.0"/><limit lower="-1.2" upper="1.2" effort="0" velocity="0"/></joint>
+  <joint name="Act1" type="prismatic"><parent link="Cylinder1"/><child link="Rod1"/><origin xyz="0.0 0.0 0.295530883157751" rpy="0.0 0.0 0.0"/><axis xyz="0.0 0.0 1.0"/><limit lower="-0.07453088316" upper="0.03546911684" effort="754" velocity="0.081"/></joint>
+  <link name="Ball2"><inertial><origin xyz="0.0 0.0 0.0" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="3.2e-06" ixy="0" ixz="0" iyy="3.2e-06" iyz="0" izz="3.2e-06"/></inertial></link>
+  <link name="Cylinder2"><inertial><origin xyz="0.0 0.0 0.1182123532631" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="4.8e-05" ixy="0" ixz="0" iyy="4.8e-05" iyz="0" izz="4.8e-05"/></inertial></link>
+  <link name="Rod2"><inertial><origin xyz="0.0 0.0 -0.088659264947325" rpy="0 0 0"/><mass value="0.14"/><inertia ixx="2.24e-05" ixy="0" ixz="0" iyy="2.24e-05" iyz="0" izz="2.24e-05"/></inertial></link>
+  <joint name="S21" type="revolute"><parent link="Base"/><child link="Ball2"/><origin xyz="-0.0223 -0.025 0.29127" rpy="-3.090814718722556 -0.162324675831473 3.141592653589793"/><axis xyz="1.0 0.0 0.0"/><limit lower="-1.2" upper="1.2" effort="0" velocity="0"/></joint>
+  <joint name="S22" type="revolute"><parent link="Ball2"/><child link="Cylinder2"/><origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0"/><axis xyz="0.0 1.0 0.0"/><limit lower="-1.2" upper="1.2" effort="0" velocity="0"/></joint>
+  <joint name="Act2" type="prismatic"><parent link="Cylinder2"/><child link="Rod2"/><origin xyz="0.0 0.0 0.295530883157751" rpy="0.0 0.0 0.0"/><axis xyz="0.0 0.0 1.0"/><limit lower="-0.07453088316" upper="0.03546911684" effort="754" velocity="0.081"/></joint>
+</robot>
