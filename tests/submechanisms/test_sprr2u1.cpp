@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -543,6 +544,41 @@ TEST(Sprr2u1Book, AgreesWithNumericalOnTheBookGeometry) {
     worst = std::max({worst, maxAbs(sa.q - sn.q), maxAbs(sa.G - sn.G), maxAbs(sa.g - sn.g)});
   }
   EXPECT_LT(worst, 1e-10);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Sprr2u1Book, Table42SolutionCountHistogram) {
+  // Book Table 4.2: the number of real assembly modes (nearest-point branch) over the actuator
+  // space [221, 331]² mm. 2601 = 51² poses means a 2.2 mm grid (the text's "6 mm" is a misprint);
+  // on it the book counts 0: 4.77 %, 2: 10.30 %, 4: 82.51 %, 6: 2.42 %, 8: 0 %, i.e. 124, 268,
+  // 2146, 63 and 0 poses.
+  const auto ankle = makeAnkle(table41().spec);
+  const Vector2 L0 = ankle->rodLengths(Vector2::Zero());
+  std::array<int, 9> count{};
+  int odd = 0;
+  for (int i = 0; i <= 50; ++i) {
+    for (int j = 0; j <= 50; ++j) {
+      const Vector2 d(0.221 + 0.0022 * i, 0.221 + 0.0022 * j);
+      const std::vector<Vector2> all = ankle->forwardSolutions(d - L0);
+      for (const Vector2& y : all) ASSERT_LT(maxAbs(ankle->rodLengths(y) - d), 1e-11);
+      if (all.size() % 2 == 1 || all.size() > 8) {
+        ++odd;
+      } else {
+        ++count[all.size()];
+      }
+    }
+  }
+  std::printf("Table 4.2: 0: %d, 2: %d, 4: %d, 6: %d, 8: %d, odd or > 8: %d\n", count[0], count[2], count[4], count[6],
+              count[8], odd);
+  EXPECT_EQ(count[0], 124);
+  EXPECT_EQ(count[2], 268);
+  EXPECT_EQ(count[4], 2146);
+  EXPECT_EQ(count[6], 63);
+  EXPECT_EQ(count[8], 0);
+  EXPECT_EQ(odd, 0);
 }
 
 }  // namespace
