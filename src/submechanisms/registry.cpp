@@ -29,7 +29,9 @@ const std::vector<AnalyticalType>& analyticalTypes() {
   static const std::vector<AnalyticalType> types = {
       {"1-RRPR", {"rrPr", "RRPR", "1-RRPR", "lambda"}, createRrprModule},
       {"2-SPRR+1U", {"2SPRR+1U", "2-SPRR+1U"}, createSprr2u1Module},
-      {"2-SPU+1U", {"2SPU+1U", "2-SPU+1U"}, createSpu2u1Module},
+      // 2UPS-1U (book ch. 20) has the spherical joint at the other end of each rod; in the spanning
+      // tree (two revolutes at the base, the rod, a spherical cut at the platform) it is the same.
+      {"2-SPU+1U", {"2SPU+1U", "2-SPU+1U", "2UPS-1U", "2-UPS-1U", "2UPS+1U", "2-UPS+1U"}, createSpu2u1Module},
       {"2-SU[RRPR]+1U", {"2SURRPR+1U", "2SU[RRPR]+1U", "2-SU[RRPR]+1U", "2SPU+2RSU+1U"}, nullptr},
       {"6-UPS", {"6UPS", "6-UPS"}, nullptr},
       {"3-R[2-SS]", {"3RUS2", "3RUS2_ANKLE", "3-R[2-SS]", "3R2SS", "ACTIVE_ANKLE"}, nullptr},
