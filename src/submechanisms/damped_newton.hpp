@@ -4,7 +4,10 @@
 // residual — near the workspace edge a full step can jump to where the IK has no solution.
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <vector>
 
 namespace spindle::detail {
 
@@ -46,6 +49,34 @@ const char* dampedNewton2(Evaluate&& evaluate, const Eigen::Vector2d& u, Eigen::
   }
   if (!(res <= tolerance)) return "Newton's method did not converge (u is outside the workspace?)";
   return nullptr;
+}
+
+/// Every assembly mode of a 2-DOF module: Newton from each point of an n × n grid of seeds over the
+/// torus (−π, π]² (`solve_from(y)` runs Newton from y in place and returns nullptr on
+/// convergence), the roots wrapped to (−π, π], duplicates (within 1e-8 rad) merged, sorted by their
+/// distance from y = 0. A grid finer than the roots' basins finds them all; the 2-SPRR+1U ankle's
+/// Table 4.2 is reproduced exactly with n = 48.
+template <typename SolveFrom>
+std::vector<Eigen::Vector2d> rootsOnTorus(SolveFrom&& solve_from, int n) {
+  std::vector<Eigen::Vector2d> found;
+  n = std::max(n, 2);
+  constexpr double pi = std::numbers::pi;
+  const double step = 2.0 * pi / n;
+  const auto wrap = [&](double a) { return std::remainder(a, 2.0 * pi); };
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      Eigen::Vector2d y(-pi + (i + 0.5) * step, -pi + (j + 0.5) * step);
+      if (solve_from(y)) continue;
+      y = Eigen::Vector2d(wrap(y[0]), wrap(y[1]));
+      const bool known = std::any_of(found.begin(), found.end(), [&](const Eigen::Vector2d& f) {
+        return std::max(std::abs(wrap(f[0] - y[0])), std::abs(wrap(f[1] - y[1]))) < 1e-8;
+      });
+      if (!known) found.push_back(y);
+    }
+  }
+  std::sort(found.begin(), found.end(),
+            [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.norm() < b.norm(); });
+  return found;
 }
 
 }  // namespace spindle::detail

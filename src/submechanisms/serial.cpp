@@ -69,6 +69,21 @@ void SerialModule::independentFromActuated(ConstVectorRef u, ModuleState& s) con
   closure(s.y, s.yd, s);
 }
 
+std::vector<VectorX> SerialModule::assemblyModes(ConstVectorRef u) const {
+  const std::string who = "module '" + spec().label() + "'";
+  if (u.size() != p()) throw ModelError(spec().file_path, who, "assemblyModes needs u of size " + std::to_string(p()));
+  VectorX y = VectorX::Zero(nqy());
+  for (int j = 0; j < m(); ++j) {
+    const auto r = std::find(activeIndex().begin(), activeIndex().end(), q_of_y_[j]);
+    if (r == activeIndex().end()) {
+      throw ModelError(spec().file_path, who,
+                       "independent joint '" + spec().independent[j] + "' is not actuated: u does not determine it");
+    }
+    y[j] = u[r - activeIndex().begin()];
+  }
+  return {y};
+}
+
 FreeFlyerModule::FreeFlyerModule(const ModuleSpec& spec) : Submechanism(spec, 7, 6, 7, 6, 0, {}) {
   if (!spec.active.empty()) {
     throw ModelError("", "module '" + spec.label() + "'", "a free-flyer module (3T+3R) has no actuated joints");

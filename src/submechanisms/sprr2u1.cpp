@@ -976,25 +976,15 @@ void Sprr2u1Module::independentFromActuated(ConstVectorRef u, ModuleState& s) co
 }
 
 std::vector<Vector2> Sprr2u1Module::forwardSolutions(const Vector2& u) const {
-  std::vector<Vector2> found;
-  const int n = std::max(options_.seed_grid, 2);
-  const double pi = std::numbers::pi;
-  const double step = 2.0 * pi / n;
-  const auto wrap = [&](double a) { return std::remainder(a, 2.0 * pi); };
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      Vector2 y(-pi + (i + 0.5) * step, -pi + (j + 0.5) * step);
-      // Coarse seeds need more steps than the warm-started forward map.
-      if (solveForward(u, y, 60)) continue;
-      y = Vector2(wrap(y[0]), wrap(y[1]));
-      const bool known = std::any_of(found.begin(), found.end(), [&](const Vector2& f) {
-        return std::max(std::abs(wrap(f[0] - y[0])), std::abs(wrap(f[1] - y[1]))) < 1e-8;
-      });
-      if (!known) found.push_back(y);
-    }
-  }
-  std::sort(found.begin(), found.end(), [](const Vector2& a, const Vector2& b) { return a.norm() < b.norm(); });
-  return found;
+  // Coarse seeds need more steps than the warm-started forward map.
+  return detail::rootsOnTorus([&](Vector2& y) { return solveForward(u, y, 60); }, options_.seed_grid);
+}
+
+std::vector<VectorX> Sprr2u1Module::assemblyModes(ConstVectorRef u) const {
+  if (u.size() != 2 || !u.allFinite()) fail("assemblyModes needs 2 finite actuator values");
+  std::vector<VectorX> out;
+  for (const Vector2& y : forwardSolutions(u)) out.emplace_back(y);
+  return out;
 }
 
 SubmechanismPtr createSprr2u1Module(const ModuleSpec& spec, const std::string& source_file) {

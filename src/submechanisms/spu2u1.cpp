@@ -150,10 +150,22 @@ Matrix2 Spu2u1Module::actuatorJacobian(const Vector2& y) const {
   return A;
 }
 
-const char* Spu2u1Module::solveForward(const Vector2& u, Vector2& y) const {
+std::vector<Vector2> Spu2u1Module::forwardSolutions(const Vector2& u) const {
+  // Coarse seeds need more steps than the warm-started forward map.
+  return detail::rootsOnTorus([&](Vector2& y) { return solveForward(u, y, 60); }, options_.seed_grid);
+}
+
+std::vector<VectorX> Spu2u1Module::assemblyModes(ConstVectorRef u) const {
+  if (u.size() != 2 || !u.allFinite()) fail("assemblyModes needs 2 finite actuator values");
+  std::vector<VectorX> out;
+  for (const Vector2& y : forwardSolutions(u)) out.emplace_back(y);
+  return out;
+}
+
+const char* Spu2u1Module::solveForward(const Vector2& u, Vector2& y, int max_iterations) const {
   return detail::dampedNewton2(
-      [this](const Vector2& yy, Vector2& uu, Matrix2* A) { return evaluateActuators(yy, uu, A); }, u, y,
-      options_.max_iterations, options_.tolerance, kCollapseTolerance);
+      [this](const Vector2& yy, Vector2& uu, Matrix2* A) { return evaluateActuators(yy, uu, A); }, u, y, max_iterations,
+      options_.tolerance, kCollapseTolerance);
 }
 
 // Reads the geometry from the URDF with a named ModelError for each way it can fail to be a
@@ -400,7 +412,7 @@ void Spu2u1Module::independentFromActuated(ConstVectorRef u, ModuleState& s) con
   const Vector2 u2 = u;
   if (!u2.allFinite()) fail("actuator values u are not finite");
   Vector2 y = s.y.size() == 2 && s.y.allFinite() ? Vector2(s.y) : Vector2::Zero();
-  if (const char* why = solveForward(u2, y)) {
+  if (const char* why = solveForward(u2, y, options_.max_iterations)) {
     fail("actuator values u = (" + str(u2[0]) + ", " + str(u2[1]) + ") m: " + why);
   }
   const Vector2 zero = Vector2::Zero();

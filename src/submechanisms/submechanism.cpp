@@ -1,5 +1,7 @@
 #include "spindle/submechanisms/submechanism.hpp"
 
+#include "spindle/error.hpp"
+
 namespace spindle {
 
 ModuleState Submechanism::createState() const {
@@ -11,6 +13,13 @@ ModuleState Submechanism::createState() const {
   s.g = VectorX::Zero(n_);
   s.Gu = MatrixX::Zero(p(), m_);
   return s;
+}
+
+std::vector<VectorX> Submechanism::assemblyModes(ConstVectorRef /*u*/) const {
+  throw ModelError(spec_.file_path, "module '" + spec_.label() + "'",
+                   "a " + typeName() +
+                       " module does not enumerate its assembly modes; independentFromActuated finds the one "
+                       "continuous with the previous state");
 }
 
 void Submechanism::updateActuatorJacobian(ModuleState& s) const {

@@ -248,6 +248,12 @@ void TransmissionModule::independentFromActuated(ConstVectorRef u, ModuleState& 
   updateActuatorJacobian(s);
 }
 
+std::vector<VectorX> TransmissionModule::assemblyModes(ConstVectorRef u) const {
+  if (u.size() != p()) fail("assemblyModes needs u of size " + std::to_string(p()));
+  if (!u.allFinite()) fail("actuator values u are not finite");
+  return {VectorX(Gu_pinv_ * (u - offset_u_))};
+}
+
 SubmechanismPtr createTransmissionModule(const ModuleSpec& spec, const std::string& source_file) {
   return std::make_shared<TransmissionModule>(spec, source_file);
 }

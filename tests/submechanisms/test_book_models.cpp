@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <cmath>
 #include <fstream>
 #include <numbers>
 #include <random>
@@ -115,6 +117,109 @@ TEST(BookModels, TwoUpsOneULoadsAsTheSpuModule) {
   spu.modules[0]->closure(y, yd, b);
   EXPECT_EQ(maxAbs(a.q - b.q), 0.0);
   EXPECT_EQ(maxAbs(a.G - b.G), 0.0);
+}
+
+}  // namespace
+
+namespace {
+
+// The torso's forward kinematics by elimination, independent of the module: with R = Rx(θ) Ry(φ)
+// each rod length d_i² = ‖s_i‖² + ‖f_i‖² − 2 (Rx(θ)ᵀ s_i)·(Ry(φ) f_i) is linear in (cos φ, sin φ)
+// for a fixed θ. Solving the two legs for (cos φ, sin φ) = (N_c, N_s)/Δ by Cramer's rule, the
+// assembly modes are the roots of H(θ) = N_c² + N_s² − Δ² (no poles), each with one φ. For
+// d₁ ≠ d₂ only: with equal lengths the mirror-symmetric legs give one equation at θ = 0 and
+// θ = π, where both φ of it are modes (H has a double root there).
+std::vector<Eigen::Vector2d> torsoModesByElimination(const Eigen::Vector2d& d_mm) {
+  const Vector3 s[2] = {Vector3(-80.49, 20, -210), Vector3(-80.49, -20, -210)};
+  const Vector3 f[2] = {Vector3(-91.22, 76.81, 23), Vector3(-91.22, -76.81, 23)};
+  struct Cramer {
+    double Nc, Ns, det;
+  };
+  const auto cramer = [&](double theta) {
+    double A[2], B[2], C[2];
+    for (int i = 0; i < 2; ++i) {
+      const Vector3 a = Eigen::AngleAxisd(theta, Vector3::UnitX()).toRotationMatrix().transpose() * s[i];
+      A[i] = a.x() * f[i].x() + a.z() * f[i].z();
+      B[i] = a.x() * f[i].z() - a.z() * f[i].x();
+      C[i] = 0.5 * (s[i].squaredNorm() + f[i].squaredNorm() - d_mm[i] * d_mm[i]) - a.y() * f[i].y();
+    }
+    return Cramer{C[0] * B[1] - B[0] * C[1], A[0] * C[1] - C[0] * A[1], A[0] * B[1] - B[0] * A[1]};
+  };
+  const auto H = [&](double theta) {
+    const Cramer c = cramer(theta);
+    return c.Nc * c.Nc + c.Ns * c.Ns - c.det * c.det;
+  };
+  std::vector<Eigen::Vector2d> out;
+  const int n = 20000;
+  const double pi = std::numbers::pi;
+  for (int k = 0; k < n; ++k) {
+    double a = -pi + 2 * pi * k / n, b = -pi + 2 * pi * (k + 1) / n;
+    if (H(a) * H(b) > 0) continue;
+    const double ha = H(a);
+    for (int it = 0; it < 100; ++it) {
+      const double mid = 0.5 * (a + b);
+      (H(mid) * ha > 0 ? a : b) = mid;
+    }
+    const Cramer c = cramer(0.5 * (a + b));
+    out.emplace_back(0.5 * (a + b), std::atan2(c.Ns / c.det, c.Nc / c.det));
+  }
+  return out;
+}
+
+TEST(AssemblyModes, TorsoAgreesWithEliminationOverTheActuatorSpace) {
+  const HybridModel hm = load("torso_2spu1u_table_4_4");
+  const Submechanism& torso = *hm.modules[0];
+  const double d0 = 240.0656;  // the zero-pose length [mm]
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> stroke(195.0, 284.0);
+  int total = 0;
+  for (int it = 0; it < 12; ++it) {
+    const Eigen::Vector2d d(stroke(rng), stroke(rng));
+    const Eigen::Vector2d u = (d - Eigen::Vector2d(d0, d0)) * 1e-3;
+    const std::vector<VectorX> modes = torso.assemblyModes(u);
+    const std::vector<Eigen::Vector2d> expected = torsoModesByElimination(d);
+    ASSERT_EQ(modes.size(), expected.size()) << "d = " << d.transpose() << " mm";
+    for (const Eigen::Vector2d& e : expected) {
+      double best = 1e9;
+      for (const VectorX& y : modes) best = std::min(best, (Eigen::Vector2d(y) - e).cwiseAbs().maxCoeff());
+      EXPECT_LT(best, 1e-5) << "mode " << e.transpose() << " rad not found at d = " << d.transpose();
+    }
+    ModuleState s = torso.createState();
+    for (const VectorX& y : modes) {
+      torso.closure(y, Eigen::Vector2d::Zero(), s);
+      EXPECT_LT(maxAbs(Eigen::Vector2d(s.q[4], s.q[7]) - u), 1e-12);
+    }
+    total += static_cast<int>(modes.size());
+  }
+  EXPECT_GT(total, 12);  // more than one mode per input: the set is not trivially the Newton root
+  // At the zero pose: the reference configuration first, then pitch −2.90354 rad (the other root
+  // of the one equation at θ = 0) and the two of θ = π.
+  const std::vector<VectorX> zero = torso.assemblyModes(Eigen::Vector2d::Zero());
+  ASSERT_EQ(zero.size(), 4u);
+  EXPECT_LT(maxAbs(zero.front()), 1e-12);
+}
+
+TEST(AssemblyModes, OtherTypes) {
+  // Lambda: both modes (the 1-RRPR's own tests check them against eq. 3.23).
+  const HybridModel knee = loadHybridModel(test::modelPath("arc-opt-wbc/models/rh5/hyrodyn/LLKnee.urdf"),
+                                           test::modelPath("spindle/rh5_knee_lambda.yml"));
+  const Submechanism& lambda = *knee.modules[0];
+  EXPECT_EQ(lambda.assemblyModes(VectorX::Constant(1, 0.01)).size(), 2u);
+  // NUMERICAL modules cannot enumerate: a clear error naming the module.
+  const HybridModel num = loadHybridModel(test::modelPath("arc-opt-wbc/models/rh5/hyrodyn/LLKnee.urdf"),
+                                          test::modelPath("spindle/rh5_knee_lambda_numerical.yml"));
+  try {
+    (void)num.modules[0]->assemblyModes(VectorX::Constant(1, 0.01));
+    ADD_FAILURE() << "NUMERICAL enumerated its assembly modes";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("knee"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("does not enumerate"), std::string::npos) << e.what();
+  }
+  // The ankle: the six modes of §2.2.7 through the interface.
+  const HybridModel ankle = load("ankle_2sprr1u_table_4_1");
+  const Eigen::Vector2d L0(0.2659683, 0.2659683);
+  EXPECT_EQ(ankle.modules[0]->assemblyModes(Eigen::Vector2d(0.221, 0.2283) - L0).size(), 6u);
+  EXPECT_TRUE(ankle.modules[0]->assemblyModes(Eigen::Vector2d(0.5, 0.5)).empty());
 }
 
 }  // namespace

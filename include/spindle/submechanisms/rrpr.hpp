@@ -71,6 +71,8 @@ class RrprModule final : public Submechanism {
   /// one of the reference configuration first, angles in [−π, π]. Empty if u is outside the
   /// workspace; the two entries coincide at the collinear (singular) configuration.
   std::vector<VectorX> solutions(ConstVectorRef u) const;
+  /// solutions as the interface's assembly modes.
+  std::vector<VectorX> assemblyModes(ConstVectorRef u) const override { return solutions(u); }
 
   /// Set when the URDF's axes are parallel (normal) only to within its rounding.
   std::vector<std::string> notes() const override { return notes_; }

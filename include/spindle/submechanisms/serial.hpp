@@ -17,6 +17,9 @@ class SerialModule final : public Submechanism {
   ModuleState createState() const override;
   void closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const override;
   void independentFromActuated(ConstVectorRef u, ModuleState& s) const override;
+  /// The one solution y = u when every independent joint is actuated; otherwise ModelError (the
+  /// unactuated joints are not determined by u).
+  std::vector<VectorX> assemblyModes(ConstVectorRef u) const override;
 
  private:
   std::vector<int> q_of_y_;  ///< for each independent coordinate, its index in q

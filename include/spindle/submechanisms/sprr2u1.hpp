@@ -117,6 +117,8 @@ class Sprr2u1Module final : public Submechanism {
   /// up to 8, 6 on the Table 4.1 geometry for d = (221, 228.3) mm): Newton from a seed grid,
   /// duplicates merged; sorted by distance from y = 0. Empty if there is none.
   std::vector<Eigen::Vector2d> forwardSolutions(const Eigen::Vector2d& u) const;
+  /// forwardSolutions as the interface's assembly modes.
+  std::vector<VectorX> assemblyModes(ConstVectorRef u) const override;
 
   /// Leg i (0 or 1: the leg of spec.active[i]).
   const Leg& leg(int i) const { return legs_[i]; }

@@ -17,6 +17,7 @@ namespace spindle {
 struct Spu2u1Options {
   double tolerance = 1e-13;  ///< on ‖u − IK(y)‖∞ [m]
   int max_iterations = 30;   ///< Newton steps of independentFromActuated
+  int seed_grid = 48;        ///< forwardSolutions: seeds per angle over (−π, π]²
 };
 
 /// A central universal joint carries the platform: the independent joint that hangs from the
@@ -84,6 +85,12 @@ class Spu2u1Module final : public Submechanism {
   Eigen::Vector2d rodLengths(const Eigen::Vector2d& y) const;
   /// A = ∂u/∂y [m/rad] at y [rad] (the inverse of the book's Jacobian J, ẏ = J u̇).
   Eigen::Matrix2d actuatorJacobian(const Eigen::Vector2d& y) const;
+  /// All real solutions y ∈ (−π, π]² [rad] of IK(y) = u [m]: Newton from a seed grid, duplicates
+  /// merged, sorted by distance from y = 0 (so the one nearest the reference comes first). Empty
+  /// if there is none.
+  std::vector<Eigen::Vector2d> forwardSolutions(const Eigen::Vector2d& u) const;
+  /// forwardSolutions as the interface's assembly modes.
+  std::vector<VectorX> assemblyModes(ConstVectorRef u) const override;
 
   /// Leg i (0 or 1: the leg of spec.active[i]).
   const Leg& leg(int i) const { return legs_[i]; }
@@ -105,7 +112,7 @@ class Spu2u1Module final : public Submechanism {
   /// The leg for the platform pose; nullptr, or why y is outside the workspace.
   const char* solveLeg(const Leg& leg, const Pose& P, LegState& l) const;
   const char* evaluateActuators(const Eigen::Vector2d& y, Eigen::Vector2d& u, Eigen::Matrix2d* A) const;
-  const char* solveForward(const Eigen::Vector2d& u, Eigen::Vector2d& y) const;
+  const char* solveForward(const Eigen::Vector2d& u, Eigen::Vector2d& y, int max_iterations) const;
   void closeAt(const Eigen::Vector2d& y, const Eigen::Vector2d& yd, ModuleState& s) const;
   [[noreturn]] void fail(const std::string& reason) const;
 

@@ -95,6 +95,13 @@ class Submechanism {
   /// Throws NumericalError if u is outside the workspace.
   virtual void independentFromActuated(ConstVectorRef u, ModuleState& s) const = 0;
 
+  /// Every assembly mode: all real solutions y (nqy entries each) of the forward kinematics for the
+  /// actuator values u (size p) [m or rad], the one nearest the reference configuration y = 0
+  /// first; empty if u is outside the workspace. Types that cannot enumerate them (NUMERICAL,
+  /// TRANSMISSION with a singular coupling, the free flyer) throw ModelError naming the module:
+  /// their independentFromActuated finds the one continuous with the previous state.
+  virtual std::vector<VectorX> assemblyModes(ConstVectorRef u) const;
+
  protected:
   /// For implementations: the sizes nq, n, nqy, m, the number of loops and the module coordinates
   /// (indices into q) of the actuated joints, in spec.active order.

@@ -47,6 +47,8 @@ class TransmissionModule final : public Submechanism {
   ModuleState createState() const override;
   void closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const override;
   void independentFromActuated(ConstVectorRef u, ModuleState& s) const override;
+  /// The one solution of the linear coupling, y = G_u⁺ (u − u₀).
+  std::vector<VectorX> assemblyModes(ConstVectorRef u) const override;
   std::vector<std::string> notes() const override { return notes_; }
 
   /// ∂q/∂y (n×m), constant.
