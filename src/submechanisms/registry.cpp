@@ -9,6 +9,7 @@
 #include "spindle/submechanisms/serial.hpp"
 #include "spindle/submechanisms/sprr2u1.hpp"
 #include "spindle/submechanisms/spu2u1.hpp"
+#include "spindle/submechanisms/surrpr2u1.hpp"
 #include "spindle/submechanisms/transmission.hpp"
 
 namespace spindle {
@@ -30,7 +31,7 @@ const std::vector<AnalyticalType>& analyticalTypes() {
       {"1-RRPR", {"rrPr", "RRPR", "1-RRPR", "lambda"}, createRrprModule},
       {"2-SPRR+1U", {"2SPRR+1U", "2-SPRR+1U"}, createSprr2u1Module},
       {"2-SPU+1U", {"2SPU+1U", "2-SPU+1U"}, createSpu2u1Module},
-      {"2-SU[RRPR]+1U", {"2SURRPR+1U", "2SU[RRPR]+1U", "2-SU[RRPR]+1U", "2SPU+2RSU+1U"}, nullptr},
+      {"2-SU[RRPR]+1U", {"2SURRPR+1U", "2SU[RRPR]+1U", "2-SU[RRPR]+1U", "2SPU+2RSU+1U"}, createSurrpr2u1Module},
       {"6-UPS", {"6UPS", "6-UPS"}, nullptr},
       {"3-R[2-SS]", {"3RUS2", "3RUS2_ANKLE", "3-R[2-SS]", "3R2SS", "ACTIVE_ANKLE"}, nullptr},
       {"TRANSMISSION", {"TRANSMISSION"}, createTransmissionModule},
