@@ -1,7 +1,6 @@
 // The full RH5 (free flyer, 2-SPU+1U torso and wrists, TRANSMISSION head, lambdas, 2-SPRR+1U
 // ankles) from the published files: sizes (book Table 9.2 / 18.1), loop closure against finite
-// differences, inverse against forward dynamics, power balance, forward system state. RH5v2's
-// wrist type 2SURRPR+1U is not implemented: its file is rejected with "not implemented".
+// differences, inverse against forward dynamics, power balance, forward system state.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -146,16 +145,4 @@ TEST(FullRh5, ForwardSystemStateInvertsSystemState) {
   }
 }
 
-TEST(FullRh5v2, WristTypeIsNotImplemented) {
-  // RH5v2 (fixed base, Table 9.2: n/m/p = 61/20/20): 2-SPU+1U torso and TRANSMISSION head load,
-  // the 2SURRPR+1U wrists do not.
-  try {
-    loadHybridModel(modelPath("arc-opt-wbc/models/rh5v2/urdf/rh5v2_hybrid.urdf"),
-                    modelPath("arc-opt-wbc/models/rh5v2/hyrodyn/rh5v2_hybrid.yml"));
-    ADD_FAILURE() << "RH5v2 loaded; update this test to check 61/20/20";
-  } catch (const ModelError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("2SURRPR+1U"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("not implemented"), std::string::npos) << msg;
-  }
-}
+// RH5v2 (its wrists are 2SURRPR+1U) is tested in test_rh5v2.cpp.
