@@ -131,7 +131,8 @@ Topology findTopology(const Model& model, const Data& data0, const ModuleSpec& s
   }
   if (cranks.size() != 2) bad("the base link must carry exactly two cranks (revolutes with no child joint)");
 
-  std::array<bool, 2> crank_used{false, false}, coupler_used{false, false};
+  std::array<bool, 2> crank_used{false, false};
+  std::array<bool, 2> coupler_used{false, false};
   for (int i = 0; i < 2; ++i) {
     SideRoles& s = t.sides[i];
     s.act = model.jointIndex(spec.active[i]);
@@ -191,12 +192,12 @@ struct Surrpr2u1Module::Pose {
 
 // One side for a platform pose (base frame).
 struct Surrpr2u1Module::SideState {
-  double theta = 0.0, alpha = 0.0, stroke = 0.0, length = 0.0;
-  double e1 = 0.0, e2 = 0.0, r1 = 0.0, r2 = 0.0;
-  Vector3 e, k, m;
-  Motion xiE1, xiE2, xiR1, xiR2, xiC, xiF, xiA, xiD;
   Eigen::PartialPivLU<Matrix6> lu6;  // coupler loop: [ξE1 ξE2 ξR1 ξR2 −ξC −ξF]
   Eigen::PartialPivLU<Matrix3> lu3;  // lambda loop: [ξA at m, rod axis, n]
+  Motion xiE1, xiE2, xiR1, xiR2, xiC, xiF, xiA, xiD;
+  Vector3 e, k, m;
+  double theta = 0.0, alpha = 0.0, stroke = 0.0, length = 0.0;
+  double e1 = 0.0, e2 = 0.0, r1 = 0.0, r2 = 0.0;
 };
 
 Surrpr2u1Module::Pose Surrpr2u1Module::platformPose(const Vector2& y) const {
@@ -223,7 +224,8 @@ const char* Surrpr2u1Module::solveSide(const Side& sd, const Pose& P, SideState&
   const double rho = std::hypot(A, B);
   if (!(rho > tiny) || !(std::abs(C) <= rho)) return "the coupler cannot reach the crank";
   st.theta = std::remainder(std::atan2(B, A) + sd.crank_branch * std::acos(C / rho), 2.0 * M_PI);
-  const double ct = std::cos(st.theta), sn = std::sin(st.theta);
+  const double ct = std::cos(st.theta);
+  const double sn = std::sin(st.theta);
   st.k = sd.k_cp + sd.k_r * (ct * sd.k_u + sn * kv);
   const Matrix3 R_c = rotation(sd.n, st.theta);
   st.m = sd.c + R_c * (sd.m0 - sd.c);
@@ -231,8 +233,11 @@ const char* Surrpr2u1Module::solveSide(const Side& sd, const Pose& P, SideState&
   // The lambda loop in the plane normal to the pivot axis.
   const Vector3 ml = sd.R_act.transpose() * (st.m - sd.b);
   const auto planar = [&](const Vector3& x) { return Vector3(x - sd.a_act * sd.a_act.dot(x)); };
-  const Vector3 po = planar(sd.o), pa = planar(sd.a), pm = planar(ml);
-  const double aa = pa.squaredNorm(), ao = po.dot(pa);
+  const Vector3 po = planar(sd.o);
+  const Vector3 pa = planar(sd.a);
+  const Vector3 pm = planar(ml);
+  const double aa = pa.squaredNorm();
+  const double ao = po.dot(pa);
   const double disc = ao * ao - aa * (po.squaredNorm() - pm.squaredNorm());
   if (!(disc > tiny * tiny)) return "the rod cannot reach the crank (below its minimum length)";
   st.stroke = (-ao + sd.stroke_sign * std::sqrt(disc)) / aa;
@@ -278,15 +283,14 @@ const char* Surrpr2u1Module::solveSide(const Side& sd, const Pose& P, SideState&
 
 // x = (Ė1, Ė2, Ṙ1, Ṙ2, θ̇, α̇, ḋ) for the platform twist V; with `A` (the platform's acceleration at
 // ÿ = 0) the accelerations at ÿ = 0 instead (then V is the platform twist at ẏ).
-const char* Surrpr2u1Module::sideRates(const Side& /*sd*/, const SideState& st, const Pose& /*P*/, const Motion& V,
-                                       const Motion* A, Vector7& x) const {
+void Surrpr2u1Module::sideRates(const SideState& st, const Motion& V, const Motion* A, Vector7& x) {
   const Vector6 v6 = st.lu6.solve(-V.toVector());
   const double theta_d = v6[4];
   const Vector3 vm = theta_d * pointVelocity(st.xiC, st.m);
   const Vector3 v3 = st.lu3.solve(vm);
   if (!A) {
     x << v6.head<5>(), v3[0], v3[1];
-    return nullptr;
+    return;
   }
   // Coupler: the R2 link's acceleration along the platform chain equals the crank's, plus the cut.
   const Motion V1 = V + v6[0] * st.xiE1;
@@ -302,7 +306,6 @@ const char* Surrpr2u1Module::sideRates(const Side& /*sd*/, const SideState& st, 
   const Vector3 rhs = pointAcceleration(a6[4] * st.xiC, Vc, st.m) - pointAcceleration(bias_a, Va, st.m);
   const Vector3 a3 = st.lu3.solve(rhs);
   x << a6.head<5>(), a3[0], a3[1];
-  return nullptr;
 }
 
 const char* Surrpr2u1Module::evaluateActuators(const Vector2& y, Vector2& u, Matrix2* A) const {
@@ -315,7 +318,7 @@ const char* Surrpr2u1Module::evaluateActuators(const Vector2& y, Vector2& u, Mat
     if (!A) continue;
     for (int j = 0; j < 2; ++j) {
       Vector7 x;
-      sideRates(sides_[i], st, P, j == y_u1_ ? P.xi1 : P.xi2, nullptr, x);
+      sideRates(st, j == y_u1_ ? P.xi1 : P.xi2, nullptr, x);
       (*A)(i, j) = x[6];
     }
   }
@@ -547,10 +550,10 @@ void Surrpr2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& 
     const std::array<double, 7> val{st.e1, st.e2, st.r1, st.r2, st.theta, st.alpha, st.stroke};
     Vector7 x;
     for (int j = 0; j < 2; ++j) {
-      sideRates(sd, st, P, j == y_u1_ ? P.xi1 : P.xi2, nullptr, x);
+      sideRates(st, j == y_u1_ ? P.xi1 : P.xi2, nullptr, x);
       for (int k = 0; k < 7; ++k) G(idx[k], j) = x[k];
     }
-    sideRates(sd, st, P, V_P, &A_P, x);
+    sideRates(st, V_P, &A_P, x);
     for (int k = 0; k < 7; ++k) {
       q[idx[k]] = val[k];
       g[idx[k]] = x[k];
@@ -614,7 +617,8 @@ ModuleSpec surrpr2u1NumericalSpec(const ModuleSpec& spec, const std::string& sou
     // exactly orthogonal (their cross product, the cut axis, is the same).
     const Vector3 w2 = model.axis[r.r2].normalized();
     const Vector3 w1 = model.joint_placement[r.r2].R.transpose() * model.axis[r.r1];
-    ConstraintAxis c1, c2;
+    ConstraintAxis c1;
+    ConstraintAxis c2;
     c1.name = "rotation about the rod-end U's first axis";
     c1.axis.head<3>() = (w1 - w2 * w2.dot(w1)).normalized();
     c2.name = "rotation about the rod-end U's second axis";

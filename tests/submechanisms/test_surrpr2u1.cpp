@@ -6,6 +6,7 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -60,9 +61,9 @@ ConstraintAxis axisRow(const std::string& name, const Vector3& w, const Vector3&
 //  - coupler end: the rod-end U (BL0, BL2) plus this cut form a spherical joint; the cut is a
 //    revolute about the axis normal to both U axes (the rod), three translations and two
 //    rotations (the U axes, in the BL2_Link frame) constrained.
-ModuleSpec twinSpec(const ModuleSpec& wrist) {
+ModuleSpec twinSpec(const ModuleSpec& wrist, const std::string& urdf = "") {
   const std::string w = wrist.active[0].substr(0, 7);  // "ALWrist" / "ARWrist"
-  const Model model = loadUrdf(wrist.file_path);
+  const Model model = loadUrdf(urdf.empty() ? wrist.file_path : urdf);
   Data data(model);
   forwardKinematics(model, data, model.neutral());
   const auto R = [&](const std::string& joint) { return Matrix3(data.oMi[model.jointIndex(w + joint)].R); };
@@ -299,6 +300,211 @@ TEST_P(Wrist, WrongTopologyIsAModelError) {
   EXPECT_THROW(createSubmechanism(spec, "test.yml"), ModelError);
 }
 
+// The hybrid loader builds the wrists on rh5v2_hybrid.urdf: the right wrist's module URDF is a
+// different (mirrored) layout of the same mechanism than the tree's (BL4 at x = +27 mm there, −27 mm
+// in the tree). On the tree, too, the closed form is the NUMERICAL twin.
+TEST_P(Wrist, OnTheSpanningTreeAgreesWithNumerical) {
+  const std::string tree = test::modelPath("arc-opt-wbc/models/rh5v2/urdf/rh5v2_hybrid.urdf");
+  ModuleSpec spec = wristSpec(GetParam());
+  ModuleSpec twin_spec = twinSpec(spec, tree);
+  spec.file_path = tree;
+  twin_spec.file_path.clear();
+  const auto w = makeWrist(spec);
+  const NumericalModule twin(twin_spec, "test.yml", tree);
+  EXPECT_TRUE(twin.notes().empty());
+  ModuleState sa = w->createState(), sn = twin.createState();
+  const Sampler sample(spec, 0.6);
+  std::mt19937 rng(29);
+  double e = 0.0;
+  for (int it = 0; it < 30; ++it) {
+    const Vector2 y = sample(rng), yd = test::randomVector(2, rng);
+    w->closure(y, yd, sa);
+    twin.closure(y, yd, sn);
+    e = std::max({e, maxAbs(sa.q - sn.q), maxAbs(sa.G - sn.G), maxAbs(sa.g - sn.g) / std::max(1.0, maxAbs(sa.g))});
+  }
+  EXPECT_LT(e, 1e-10);
+}
+
 INSTANTIATE_TEST_SUITE_P(Rh5v2Wrists, Wrist, ::testing::Values("AL", "AR"));
+
+// ---------------------------------------------------------------------------------------------
+// The book's wrist (§4.2 parameter table, mm; base frame at the central U, R = Rz(γ) Rx(α)):
+// b_i actuator pivots, c_i crank centres, e_i⁰ platform points, n_i crank axes (outwards),
+// r̄ = r = 49 (m_i and k_i circles), h = 12 (k_i's circle is offset along n_i), l = 45 (coupler).
+// The RH5v2 URDF has slightly different numbers (crank centres at ±15.5 mm, h = 10.72 mm, l =
+// 45.018 mm, zero-pose rod length 133.46 mm), so the book's numbers are checked here only.
+
+std::string triple(const Vector3& v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v.x() << " " << v.y() << " " << v.z();
+  return o.str();
+}
+
+// The book's circle–sphere intersection C(c, n, r) ∩ S(s, t) (eqs. 4.7–4.10), sign ±1.
+Vector3 circleSphere(const Vector3& c, const Vector3& n, double r, const Vector3& s, double t, double sign) {
+  const Vector3 eta = (c - s).dot(n) * n;
+  const Vector3 delta = s + eta - c;
+  const Vector3 dp = delta / 2.0 + delta * (r * r - t * t + eta.dot(eta)) / (2.0 * delta.dot(delta));
+  const Vector3 p = dp.normalized().cross(n) * std::sqrt(r * r - dp.dot(dp));
+  return c + dp + sign * p;
+}
+
+struct BookSide {
+  Vector3 b, c, e0, n;
+};
+
+std::array<BookSide, 2> bookSides() {
+  const double mm = 1e-3;
+  return {
+      BookSide{Vector3(15, -178, -34) * mm, Vector3(15, -32, 11) * mm, Vector3(27, 0, -30) * mm, Vector3::UnitX()},
+      BookSide{Vector3(-15, -178, -34) * mm, Vector3(-15, -32, 11) * mm, Vector3(-27, 0, -30) * mm, -Vector3::UnitX()}};
+}
+
+constexpr double kBookR = 49e-3, kBookH = 12e-3, kBookL = 45e-3;
+
+// The zero-pose coupler end k_i for the k-branch sign (book: RH5 mode k₁⁺, k₂⁻).
+Vector3 bookK(const BookSide& sd, double sign) {
+  return circleSphere(sd.c + kBookH * sd.n, sd.n, kBookR, sd.e0, kBookL, sign);
+}
+
+// A module URDF of the book's wrist assembled at the zero pose in the k-branches `signs`; all joint
+// frames are parallel to the base frame (the axes carry the geometry). `pivot_tilt` [rad] turns the
+// actuator pivots' axes away from the cranks' (no planar lambda loop: a misfit of the closed form).
+std::string bookWristUrdf(const std::array<double, 2>& signs, double pivot_tilt = 0.0) {
+  const std::string inertial =
+      R"(<inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial>)";
+  const std::string lim = R"(<limit lower="-3.14" upper="3.14" effort="1" velocity="1"/>)";
+  std::ostringstream x;
+  x.precision(17);
+  x << "<robot name=\"book_wrist\">\n";
+  std::vector<std::string> links = {"Base", "TiltLink", "Platform"};
+  for (const char* S : {"1", "2"}) {
+    for (const char* l : {"E1_", "E2_", "R1_", "R2_", "Crank", "Pivot", "Rod"}) links.push_back(l + std::string(S));
+  }
+  for (const std::string& l : links) x << "<link name=\"" << l << "\">" << inertial << "</link>\n";
+  const auto joint = [&](const std::string& name, const char* type, const std::string& parent, const std::string& child,
+                         const Vector3& xyz, const Vector3& axis) {
+    x << "<joint name=\"" << name << "\" type=\"" << type << "\"><origin xyz=\"" << triple(xyz)
+      << "\" rpy=\"0 0 0\"/><parent link=\"" << parent << "\"/><child link=\"" << child << "\"/><axis xyz=\""
+      << triple(axis) << "\"/>" << lim << "</joint>\n";
+  };
+  const Vector3 zero = Vector3::Zero();
+  joint("Tilt", "revolute", "Base", "TiltLink", zero, Vector3::UnitZ());
+  joint("Incl", "revolute", "TiltLink", "Platform", zero, Vector3::UnitX());
+  const auto sides = bookSides();
+  for (int i = 0; i < 2; ++i) {
+    const BookSide& sd = sides[i];
+    const std::string S = std::to_string(i + 1);
+    const Vector3 k = bookK(sd, signs[i]);
+    const Vector3 m = sd.c + (k - (sd.c + kBookH * sd.n));  // r̄ = r
+    const Vector3 rod = (k - sd.e0).normalized(), u2 = rod.cross(Vector3::UnitX()).normalized();
+    joint("Crank" + S, "revolute", "Base", "Crank" + S, sd.c, sd.n);
+    joint("Pivot" + S, "revolute", "Base", "Pivot" + S, sd.b,
+          Eigen::AngleAxisd(pivot_tilt, Vector3::UnitZ()).toRotationMatrix() * sd.n);
+    joint("Act" + S, "prismatic", "Pivot" + S, "Rod" + S, m - sd.b, (m - sd.b).normalized());
+    joint("E1_" + S, "revolute", "Platform", "E1_" + S, sd.e0, Vector3::UnitX());
+    joint("E2_" + S, "revolute", "E1_" + S, "E2_" + S, zero, u2);
+    joint("R1_" + S, "revolute", "E2_" + S, "R1_" + S, k - sd.e0, Vector3::UnitX());
+    joint("R2_" + S, "revolute", "R1_" + S, "R2_" + S, zero, u2);
+  }
+  x << "</robot>\n";
+  return x.str();
+}
+
+ModuleSpec bookSpec(const std::string& file) {
+  ModuleSpec spec;
+  spec.name = "book_wrist";
+  spec.type = "2SPU+2RSU+1U";
+  spec.file_path = file;
+  spec.spanning_tree = {"Tilt", "Incl", "E1_1",   "E2_1", "R1_1",   "R2_1", "E1_2",   "E2_2",
+                        "R1_2", "R2_2", "Pivot1", "Act1", "Pivot2", "Act2", "Crank1", "Crank2"};
+  spec.independent = {"Incl", "Tilt"};  // x = (α, γ): the distal joint first
+  spec.active = {"Act1", "Act2"};
+  return spec;
+}
+
+TEST(BookWrist, ZeroPoseRodLengthsOfTheFourBranches) {
+  // Test vector 15: (k₁, k₂) = (+,+) → (133.4735782, 200.2716165), (+,−) → both 133.4735782 (RH5
+  // mode), (−,+) → both 200.2716165, (−,−) → (200.2716165, 133.4735782) mm. The zero-pose lengths are
+  // the fixture's (from the book's eqs. 4.7–4.10); the module must assemble each of them.
+  const double plus = 133.4735782e-3, minus = 200.2716165e-3;
+  for (const double s1 : {1.0, -1.0}) {
+    for (const double s2 : {1.0, -1.0}) {
+      const std::string file = test::writeTempFile("book_wrist.urdf", bookWristUrdf({s1, s2}));
+      const auto w = makeWrist(bookSpec(file));
+      const Vector2 d = w->rodLengths(Vector2::Zero());
+      EXPECT_NEAR(d[0], s1 > 0 ? plus : minus, 1e-10) << s1 << " " << s2;
+      EXPECT_NEAR(d[1], s2 > 0 ? minus : plus, 1e-10) << s1 << " " << s2;
+      EXPECT_LT(maxAbs(w->createState().q), 1e-12);
+    }
+  }
+}
+
+TEST(BookWrist, InverseKinematicsAndJacobianOfTheRh5Mode) {
+  const std::string file = test::writeTempFile("book_wrist.urdf", bookWristUrdf({1.0, -1.0}));
+  const auto w = makeWrist(bookSpec(file));
+  // §2.5.8 (book parameters, RH5 mode), (α, γ) [rad] → (q₁, q₂) [mm], printed to 4 decimals.
+  const struct {
+    double a, g, q1, q2;
+  } ik[] = {{0.3, 0.0, 142.8770, 142.8770}, {-0.3, 0.0, 124.3440, 124.3440}, {0.0, 0.3, 141.7294, 125.1636},
+            {0.5, 0.4, 158.5981, 137.2429}, {1.0, 0.0, 162.4348, 162.4348},  {-0.5, -0.5, 109.6936, 134.7018}};
+  for (const auto& v : ik) {
+    const Vector2 d = w->rodLengths(Vector2(v.a, v.g)) * 1e3;
+    EXPECT_NEAR(d[0], v.q1, 6e-5) << v.a << " " << v.g;
+    EXPECT_NEAR(d[1], v.q2, 6e-5) << v.a << " " << v.g;
+  }
+  // Test vector 16: J(0, 0) = A⁻¹ = [[0.0159633, 0.0159633], [0.0177370, −0.0177370]] rad/mm (rows α, γ).
+  const Matrix2 J = w->actuatorJacobian(Vector2::Zero()).inverse() * 1e-3;
+  Matrix2 book;
+  book << 0.0159633, 0.0159633, 0.0177370, -0.0177370;
+  EXPECT_LT(maxAbs(J - book), 6e-8) << J;
+  // Test vector 17: for q ∈ [130, 145]² mm the forward map returns to q (RH5 mode).
+  ModuleState s = w->createState();
+  const double q0 = w->rodLengths(Vector2::Zero())[0] * 1e3;  // u = 0 (133.4735782 mm rounded)
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      const Vector2 q(130.0 + 3.75 * i, 130.0 + 3.75 * j);
+      w->independentFromActuated((q - Vector2(q0, q0)) * 1e-3, s);
+      EXPECT_LT(maxAbs(w->rodLengths(s.y) * 1e3 - q), 1e-9);
+    }
+  }
+  // Test vector 18: the zero-pose q has the real solutions (0, 0) and (−1.7723, 0) in this branch;
+  // from a start near the second, Newton finds it.
+  w->closure(Vector2(-1.7, 0.05), Vector2::Zero(), s);
+  w->independentFromActuated(Vector2::Zero(), s);
+  EXPECT_NEAR(s.y[0], -1.7723, 5e-5);
+  EXPECT_NEAR(s.y[1], 0.0, 1e-9);
+}
+
+TEST(BookWrist, AgreesWithItsNumericalSpec) {
+  const std::string file = test::writeTempFile("book_wrist.urdf", bookWristUrdf({1.0, -1.0}));
+  const ModuleSpec spec = bookSpec(file);
+  const auto w = makeWrist(spec);
+  const NumericalModule twin(surrpr2u1NumericalSpec(spec, "test.yml"), "test.yml");
+  ModuleState sa = w->createState(), sn = twin.createState();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ua(-0.6, 1.2), ug(-0.6, 0.6);
+  double e = 0.0;
+  for (int it = 0; it < 50; ++it) {
+    const Vector2 y(ua(rng), ug(rng)), yd = test::randomVector(2, rng);
+    w->closure(y, yd, sa);
+    twin.closure(y, yd, sn);
+    e = std::max({e, maxAbs(sa.q - sn.q), maxAbs(sa.G - sn.G), maxAbs(sa.g - sn.g) / std::max(1.0, maxAbs(sa.g))});
+  }
+  EXPECT_LT(e, 1e-10);
+}
+
+TEST(BookWrist, NonPlanarLambdaFallsBackToNumerical) {
+  const std::string file = test::writeTempFile("book_wrist_tilted.urdf", bookWristUrdf({1.0, -1.0}, 0.01));
+  const SubmechanismPtr m = createSubmechanism(bookSpec(file), "test.yml");
+  EXPECT_EQ(m->typeName(), "NUMERICAL");
+  ASSERT_FALSE(m->notes().empty());
+  EXPECT_NE(m->notes().front().find("not parallel"), std::string::npos) << m->notes().front();
+  EXPECT_EQ(m->m(), 2);
+  ModuleState s = m->createState();
+  m->closure(Vector2(0.2, -0.1), Vector2(0.3, 0.1), s);
+  EXPECT_TRUE(s.q.allFinite());
+}
 
 }  // namespace

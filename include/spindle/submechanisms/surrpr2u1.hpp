@@ -126,8 +126,7 @@ class Surrpr2u1Module final : public Submechanism {
   /// Positions of one side for the platform pose; nullptr, or why y is outside the workspace.
   const char* solveSide(const Side& sd, const Pose& P, SideState& st) const;
   /// Velocities (for the platform twist V) and, if `acc`, accelerations at ÿ = 0 of one side.
-  const char* sideRates(const Side& sd, const SideState& st, const Pose& P, const Motion& V, const Motion* A,
-                        Eigen::Matrix<double, 7, 1>& x) const;
+  static void sideRates(const SideState& st, const Motion& V, const Motion* A, Eigen::Matrix<double, 7, 1>& x);
   const char* evaluateActuators(const Eigen::Vector2d& y, Eigen::Vector2d& u, Eigen::Matrix2d* A) const;
   void closeAt(const Eigen::Vector2d& y, const Eigen::Vector2d& yd, ModuleState& s) const;
   [[noreturn]] void fail(const std::string& reason) const;
