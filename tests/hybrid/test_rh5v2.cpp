@@ -1,7 +1,8 @@
 // RH5v2 from the published files (rh5v2_hybrid.urdf + rh5v2_hybrid.yml): fixed base, 2-SPU+1U
 // torso, lambda elbows, TRANSMISSION head and the two 2-SU[RRPR]+1U wrists. Sizes (book Table 9.2:
 // n/m/p = 61/20/20; the file has no free-flyer module), loop closure against finite differences,
-// inverse then forward dynamics.
+// inverse then forward dynamics; and the same with a floating base (models/spindle/
+// rh5v2_floating_base.yml: the file plus a 3T+3R module, 67/26/20).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -21,6 +22,12 @@ namespace {
 const HybridModel& rh5v2() {
   static const HybridModel hm = loadHybridModel(modelPath("arc-opt-wbc/models/rh5v2/urdf/rh5v2_hybrid.urdf"),
                                                 modelPath("arc-opt-wbc/models/rh5v2/hyrodyn/rh5v2_hybrid.yml"));
+  return hm;
+}
+
+const HybridModel& rh5v2FloatingBase() {
+  static const HybridModel hm = loadHybridModel(modelPath("arc-opt-wbc/models/rh5v2/urdf/rh5v2_hybrid.urdf"),
+                                                modelPath("spindle/rh5v2_floating_base.yml"));
   return hm;
 }
 
@@ -91,4 +98,26 @@ TEST(Rh5v2, InverseThenForwardDynamics) {
   }
   std::printf("RH5v2: inverse -> forward dynamics, max rel. error of ydd = %.2e (from tau_y), %.2e (from tau_u)\n",
               worst, worst_u);
+}
+
+TEST(Rh5v2FloatingBase, SizesAndInverseThenForwardDynamics) {
+  const HybridModel& hm = rh5v2FloatingBase();
+  EXPECT_EQ(hm.n(), 67);
+  EXPECT_EQ(hm.m, 26);
+  EXPECT_EQ(hm.p, 20);
+  EXPECT_TRUE(hm.tree.floating_base);
+  EXPECT_EQ(hm.modules[0]->typeName(), "free-flyer");
+  HybridData hd(hm);
+  std::mt19937 rng(43);
+  double worst = 0.0;
+  for (int trial = 0; trial < 5; ++trial) {
+    const VectorX y = randomY(hm, rng, kScale);
+    const VectorX yd = randomVector(hm.m, rng), ydd = randomVector(hm.m, rng);
+    inverseDynamics(hm, hd, y, yd, ydd);
+    const VectorX tau_y = hd.tau_y;
+    forwardDynamicsIndependent(hm, hd, y, yd, tau_y);
+    EXPECT_LT(relErr(hd.ydd, ydd), 1e-9);
+    worst = std::max(worst, relErr(hd.ydd, ydd));
+  }
+  std::printf("RH5v2 + floating base: inverse -> forward dynamics, max rel. error of ydd = %.2e\n", worst);
 }
