@@ -2,7 +2,8 @@
 // torso, lambda elbows, TRANSMISSION head and the two 2-SU[RRPR]+1U wrists. Sizes (book Table 9.2:
 // n/m/p = 61/20/20; the file has no free-flyer module), loop closure against finite differences,
 // inverse then forward dynamics; and the same with a floating base (models/spindle/
-// rh5v2_floating_base.yml: the file plus a 3T+3R module, 67/26/20).
+// rh5v2_floating_base.yml: the file plus a 3T+3R module, 67/26/20); against the same robot with
+// NUMERICAL wrists (models/spindle/rh5v2_numerical_wrists.yml).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -120,4 +121,31 @@ TEST(Rh5v2FloatingBase, SizesAndInverseThenForwardDynamics) {
     worst = std::max(worst, relErr(hd.ydd, ydd));
   }
   std::printf("RH5v2 + floating base: inverse -> forward dynamics, max rel. error of ydd = %.2e\n", worst);
+}
+
+TEST(Rh5v2, AgreesWithNumericalWrists) {
+  const HybridModel& hm = rh5v2();
+  const HybridModel num = loadHybridModel(modelPath("arc-opt-wbc/models/rh5v2/urdf/rh5v2_hybrid.urdf"),
+                                          modelPath("spindle/rh5v2_numerical_wrists.yml"));
+  ASSERT_EQ(num.n(), 61);
+  ASSERT_EQ(num.m, 20);
+  int numerical = 0;
+  for (const auto& mod : num.modules) numerical += mod->typeName() == "NUMERICAL" ? 1 : 0;
+  EXPECT_EQ(numerical, 2);
+  HybridData ha(hm), hn(num);
+  std::mt19937 rng(44);
+  double e_state = 0.0, e_tau = 0.0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const VectorX y = randomY(hm, rng, kScale);
+    const VectorX yd = randomVector(hm.m, rng), ydd = randomVector(hm.m, rng);
+    systemState(hm, ha, y, yd, ydd);
+    systemState(num, hn, y, yd, ydd);
+    e_state = std::max({e_state, relErr(ha.q, hn.q), relErr(ha.qd, hn.qd), relErr(ha.qdd, hn.qdd)});
+    inverseDynamics(hm, ha, y, yd, ydd);
+    inverseDynamics(num, hn, y, yd, ydd);
+    e_tau = std::max(e_tau, relErr(ha.tau_u, hn.tau_u));
+  }
+  EXPECT_LT(e_state, 1e-10);
+  EXPECT_LT(e_tau, 1e-9);
+  std::printf("RH5v2 analytical vs NUMERICAL wrists: max rel. error q/qd/qdd = %.2e, tau_u = %.2e\n", e_state, e_tau);
 }
