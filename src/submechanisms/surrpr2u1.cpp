@@ -40,6 +40,7 @@ using MatrixG = Eigen::Matrix<double, kJoints, 2>;
 constexpr double kCollapseTolerance = 1e-9;
 // Reciprocal condition number of the per-side velocity systems below which the side is singular.
 constexpr double kSingularRcond = 1e-10;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The bodies of one side, as URDF body (= joint) indices.
 struct SideRoles {
@@ -162,14 +163,6 @@ Topology findTopology(const Model& model, const Data& data0, const ModuleSpec& s
   return t;
 }
 
-Data assembledData(const Model& model, int base) {
-  Data data(model);
-  forwardKinematics(model, data, model.neutral());
-  const SE3 base_inv = data.oMi[base].inverse();
-  for (SE3& T : data.oMi) T = base_inv * T;
-  return data;
-}
-
 // Two unit vectors spanning the plane normal to the unit vector n.
 std::pair<Vector3, Vector3> planeBasis(const Vector3& n) {
   const Vector3 t =
@@ -196,8 +189,9 @@ struct Surrpr2u1Module::SideState {
   Eigen::PartialPivLU<Matrix3> lu3;  // lambda loop: [ξA at m, rod axis, n]
   Motion xiE1, xiE2, xiR1, xiR2, xiC, xiF, xiA, xiD;
   Vector3 e, k, m;
-  double theta = 0.0, alpha = 0.0, stroke = 0.0, length = 0.0;
-  double e1 = 0.0, e2 = 0.0, r1 = 0.0, r2 = 0.0;
+  // NaN until solved: the branch choice at load never picks an unsolved branch.
+  double theta = kNaN, alpha = kNaN, stroke = kNaN, length = kNaN;
+  double e1 = kNaN, e2 = kNaN, r1 = kNaN, r2 = kNaN;
 };
 
 Surrpr2u1Module::Pose Surrpr2u1Module::platformPose(const Vector2& y) const {
@@ -378,9 +372,9 @@ Surrpr2u1Module::Surrpr2u1Module(const ModuleSpec& spec, const std::string& sour
   // Topology first (it names the base); then the geometry relative to the base link.
   Data data(model);
   forwardKinematics(model, data, model.neutral());
-  const Topology topo0 = findTopology(model, data, spec, source_file);
-  data = assembledData(model, topo0.base);
   const Topology topo = findTopology(model, data, spec, source_file);
+  const SE3 base_inv = data.oMi[topo.base].inverse();
+  for (SE3& T : data.oMi) T = base_inv * T;
   const auto misfit = [&](const std::string& reason) { throw NotClosedForm(file, who, reason); };
   const auto coord = [&](int body) { return indexOf(spec.spanning_tree, model.joint_name[body]); };
 
@@ -482,7 +476,7 @@ Surrpr2u1Module::Surrpr2u1Module(const ModuleSpec& spec, const std::string& sour
       for (double b : {1.0, -1.0}) {
         *branch[stage] = b;
         SideState st;
-        solveSide(sd, P0, st);
+        solveSide(sd, P0, st);  // a later stage may fail on a wrong default branch; unset angles stay NaN
         const double sc = score(st, stage);
         if (sc < best) {
           best = sc;
