@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../spatial/sin_cos.hpp"
 #include "spindle/error.hpp"
 #include "spindle/io/submechanism_file.hpp"
 #include "spindle/spatial/motion.hpp"
@@ -47,7 +48,18 @@ inline std::string str(double x) {
 /// "module '<label>'", the element named in a module's messages.
 inline std::string moduleLabel(const ModuleSpec& spec) { return "module '" + spec.label() + "'"; }
 
-inline Matrix3 rotation(const Vector3& axis, double angle) { return Eigen::AngleAxisd(angle, axis).toRotationMatrix(); }
+inline Matrix3 rotation(const Vector3& axis, double angle) {
+  // Rodrigues with the inline sin/cos: the closed-form modules evaluate several per closure, and
+  // glibc's sincos is most of Eigen's AngleAxis there.
+  double s = 0.0, c = 1.0;
+  sinCos(angle, s, c);
+  const Vector3 sa = s * axis, ca = (1.0 - c) * axis;
+  Matrix3 R;
+  R << ca.x() * axis.x() + c, ca.x() * axis.y() - sa.z(), ca.x() * axis.z() + sa.y(),  //
+      ca.x() * axis.y() + sa.z(), ca.y() * axis.y() + c, ca.y() * axis.z() - sa.x(),   //
+      ca.x() * axis.z() - sa.y(), ca.y() * axis.z() + sa.x(), ca.z() * axis.z() + c;
+  return R;
+}
 
 /// Signed angle that turns a onto b about the unit axis n (their components normal to n).
 inline double angleAbout(const Vector3& n, const Vector3& a, const Vector3& b) {

@@ -55,8 +55,8 @@ struct Spu2u1Module::LegState {
   Vector3 k;  // rod end = platform point f
   double length = 0.0, stroke = 0.0;
   double b1 = 0.0, b2 = 0.0;
-  Vector3 w1, w2, w3;               // S axes and rod axis
-  Eigen::PartialPivLU<Matrix3> lu;  // of J = [w1 × (k − s), w2 × (k − s), w3]
+  Vector3 w1, w2, w3;  // S axes and rod axis
+  Matrix3 J_inv;       // of J = [w1 × (k − s), w2 × (k − s), w3]
 };
 
 Spu2u1Module::Pose Spu2u1Module::platformPose(const Vector2& y) const {
@@ -90,12 +90,17 @@ const char* Spu2u1Module::solveLeg(const Leg& leg, const Pose& P, LegState& l) c
   l.w1 = leg.R1 * leg.a1;
   l.w2 = R_b1 * a2;
   l.w3 = R_b1 * rotation(a2, l.b2) * leg.R12 * leg.a;
-  Matrix3 J;
-  J << l.w1.cross(rod), l.w2.cross(rod), l.w3;
-  l.lu.compute(J);
-  if (!(std::abs(l.lu.determinant()) > kCollapseTolerance * rod.squaredNorm())) {
+  // J⁻¹ by cofactors: its rows are the cross products of J's columns over det J.
+  const Vector3 c1 = l.w1.cross(rod), c2 = l.w2.cross(rod);
+  const Vector3 c23 = c2.cross(l.w3);
+  const double det = c1.dot(c23);
+  if (!(std::abs(det) > kCollapseTolerance * rod.squaredNorm())) {
     return "the rod is aligned with the first axis of its S joint (singular S joint)";
   }
+  const double inv = 1.0 / det;
+  l.J_inv.row(0) = inv * c23;
+  l.J_inv.row(1) = inv * l.w3.cross(c1);
+  l.J_inv.row(2) = inv * c1.cross(c2);
   return nullptr;
 }
 
@@ -109,7 +114,7 @@ const char* Spu2u1Module::evaluateActuators(const Vector2& y, Vector2& u, Matrix
     if (!A) continue;
     for (int j = 0; j < 2; ++j) {
       const Motion& xi = j == y_u1_ ? P.xi1 : P.xi2;
-      (*A)(i, j) = l.lu.solve(pointVelocity(xi, l.k))[2];
+      (*A)(i, j) = l.J_inv.row(2).dot(pointVelocity(xi, l.k));
     }
   }
   return nullptr;
@@ -379,14 +384,14 @@ void Spu2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s) 
     q[leg.iB2] = l.b2;
     q[leg.iAct] = l.stroke;
     for (int j = 0; j < 2; ++j) {
-      const Vector3 x = l.lu.solve(pointVelocity(j == y_u1_ ? P.xi1 : P.xi2, l.k));
+      const Vector3 x = l.J_inv * pointVelocity(j == y_u1_ ? P.xi1 : P.xi2, l.k);
       G(leg.iB1, j) = x[0];
       G(leg.iB2, j) = x[1];
       G(leg.iAct, j) = x[2];
     }
     // g: k̈ of the rod (J ẍ + bias) equals the platform point's acceleration at ÿ = 0.
     const Vector3 v_k = pointVelocity(V_P, l.k);
-    const Vector3 x = l.lu.solve(v_k);
+    const Vector3 x = l.J_inv * v_k;
     const Motion xi1 = revoluteTwist(l.w1, leg.s);
     const Motion xi2 = revoluteTwist(l.w2, leg.s);
     const Motion xi3(Vector3::Zero(), l.w3);
@@ -394,7 +399,7 @@ void Spu2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s) 
     const Motion V2 = V1 + x[1] * xi2;
     const Motion V_A = V2 + x[2] * xi3;
     const Motion bias = x[1] * V1.cross(xi2) + x[2] * V2.cross(xi3);
-    const Vector3 acc = l.lu.solve(pointAcceleration(A_P, V_P, l.k) - pointVelocity(bias, l.k) - V_A.w.cross(v_k));
+    const Vector3 acc = l.J_inv * (pointAcceleration(A_P, V_P, l.k) - pointVelocity(bias, l.k) - V_A.w.cross(v_k));
     g[leg.iB1] = acc[0];
     g[leg.iB2] = acc[1];
     g[leg.iAct] = acc[2];
