@@ -10,6 +10,7 @@
 #include "spindle/submechanisms/sprr2u1.hpp"
 #include "spindle/submechanisms/spu2u1.hpp"
 #include "spindle/submechanisms/transmission.hpp"
+#include "spindle/submechanisms/ups6.hpp"
 
 namespace spindle {
 
@@ -31,7 +32,7 @@ const std::vector<AnalyticalType>& analyticalTypes() {
       {"2-SPRR+1U", {"2SPRR+1U", "2-SPRR+1U"}, createSprr2u1Module},
       {"2-SPU+1U", {"2SPU+1U", "2-SPU+1U"}, createSpu2u1Module},
       {"2-SU[RRPR]+1U", {"2SURRPR+1U", "2SU[RRPR]+1U", "2-SU[RRPR]+1U", "2SPU+2RSU+1U"}, nullptr},
-      {"6-UPS", {"6UPS", "6-UPS"}, nullptr},
+      {"6-UPS", {"6UPS", "6-UPS"}, createUps6Module},
       {"3-R[2-SS]", {"3RUS2", "3RUS2_ANKLE", "3-R[2-SS]", "3R2SS", "ACTIVE_ANKLE"}, nullptr},
       {"TRANSMISSION", {"TRANSMISSION"}, createTransmissionModule},
       {"PARALLELOGRAMCHAIN", {"PARALLELOGRAMCHAIN"}, nullptr},
