@@ -199,8 +199,9 @@ Vector6 Ups6Module::rodLengths(const Vector6& y) const {
   if (!y.allFinite()) fail("y is not finite");
   const Pose P = pose(y);
   Vector6 d;
-  for (int i = 0; i < kLegs; ++i)
-    d[i] = (P.T.act(legs_[static_cast<std::size_t>(i)].p) - legs_[static_cast<std::size_t>(i)].b).norm();
+  for (std::size_t i = 0; i < legs_.size(); ++i) {
+    d[static_cast<Eigen::Index>(i)] = (P.T.act(legs_[i].p) - legs_[i].b).norm();
+  }
   return d;
 }
 
@@ -363,9 +364,10 @@ Ups6Module::Ups6Module(const ModuleSpec& spec, const std::string& source_file, c
   for (const std::string& name : spec.independent) {
     const int j = model.jointIndex(name);
     if (!inModule(model.parent[j])) {
-      if (first >= 0)
+      if (first >= 0) {
         bad("independent joints '" + model.joint_name[first] + "' and '" + name +
             "' both hang from outside the module");
+      }
       first = j;
     }
   }
@@ -377,8 +379,9 @@ Ups6Module::Ups6Module(const ModuleSpec& spec, const std::string& source_file, c
       bad("the independent joints must form one chain of six joints from the base link; '" + model.joint_name[body] +
           "' follows '" + model.joint_name[model.parent[body]] + "'");
     }
-    if (!revolute(body) && !prismatic(body))
+    if (!revolute(body) && !prismatic(body)) {
       bad("platform joint '" + model.joint_name[body] + "' must be revolute or prismatic");
+    }
     ChainJoint& c = chain_[k];
     c.X = model.joint_placement[body];
     c.axis = model.axis[body];
@@ -406,8 +409,9 @@ Ups6Module::Ups6Module(const ModuleSpec& spec, const std::string& source_file, c
     LegRoles c;
     c.u1 = b;
     const std::vector<int> k1 = moduleChildren(b);
-    if (!revolute(b) || k1.size() != 1)
+    if (!revolute(b) || k1.size() != 1) {
       bad("'" + model.joint_name[b] + "' must be a revolute with one child joint (U_i1)");
+    }
     c.u2 = k1[0];
     const std::vector<int> k2 = moduleChildren(c.u2);
     if (!revolute(c.u2) || k2.size() != 1) {
