@@ -6,6 +6,7 @@
 #include "spindle/error.hpp"
 #include "spindle/submechanisms/numerical.hpp"
 #include "spindle/submechanisms/rrpr.hpp"
+#include "spindle/submechanisms/rus6.hpp"
 #include "spindle/submechanisms/serial.hpp"
 #include "spindle/submechanisms/sprr2u1.hpp"
 #include "spindle/submechanisms/spu2u1.hpp"
@@ -33,6 +34,7 @@ const std::vector<AnalyticalType>& analyticalTypes() {
       {"2-SPU+1U", {"2SPU+1U", "2-SPU+1U"}, createSpu2u1Module},
       {"2-SU[RRPR]+1U", {"2SURRPR+1U", "2SU[RRPR]+1U", "2-SU[RRPR]+1U", "2SPU+2RSU+1U"}, nullptr},
       {"6-UPS", {"6UPS", "6-UPS"}, createUps6Module},
+      {"6-RUS", {"6RUS", "6-RUS"}, createRus6Module},
       {"3-R[2-SS]", {"3RUS2", "3RUS2_ANKLE", "3-R[2-SS]", "3R2SS", "ACTIVE_ANKLE"}, nullptr},
       {"TRANSMISSION", {"TRANSMISSION"}, createTransmissionModule},
       {"PARALLELOGRAMCHAIN", {"PARALLELOGRAMCHAIN"}, nullptr},

@@ -164,7 +164,7 @@ TEST(HybridErrors, RrprInCapitalsIsTheLambda) {
 
 TEST(HybridErrors, KnownTypeNotImplemented) {
   const ModelError e = loadError<ModelError>("broken_not_implemented.yml");
-  EXPECT_TRUE(names(e, "broken_not_implemented.yml", "module 'lambda'", "'6UPS'"));
+  EXPECT_TRUE(names(e, "broken_not_implemented.yml", "module 'lambda'", "'3RUS2'"));
   EXPECT_TRUE(contains(e.reason(), "not implemented")) << e.what();
   EXPECT_TRUE(contains(e.reason(), "NUMERICAL")) << e.what();  // and what to do instead
 }

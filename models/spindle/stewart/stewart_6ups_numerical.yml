@@ -7,11 +7,12 @@ submechanisms:
   type: NUMERICAL
   contextual_name: torso_joint
   file_path: stewart_6ups.urdf
-  jointnames_independent: [platform_x, platform_y, platform_z, platform_roll, platform_pitch, platform_yaw]
-  jointnames_spanningtree: [platform_x, platform_y, platform_z, platform_roll, platform_pitch, platform_yaw, leg1_u1,
-                            leg1_u2, leg1_act, leg2_u1, leg2_u2, leg2_act, leg3_u1, leg3_u2,
-                            leg3_act, leg4_u1, leg4_u2, leg4_act, leg5_u1, leg5_u2, leg5_act,
-                            leg6_u1, leg6_u2, leg6_act]
+  jointnames_independent: [platform_x, platform_y, platform_z, platform_roll, platform_pitch,
+                           platform_yaw]
+  jointnames_spanningtree: [platform_x, platform_y, platform_z, platform_roll, platform_pitch,
+                            platform_yaw, leg1_u1, leg1_u2, leg1_act, leg2_u1, leg2_u2, leg2_act,
+                            leg3_u1, leg3_u2, leg3_act, leg4_u1, leg4_u2, leg4_act, leg5_u1,
+                            leg5_u2, leg5_act, leg6_u1, leg6_u2, leg6_act]
   jointnames_active: [leg1_act, leg2_act, leg3_act, leg4_act, leg5_act, leg6_act]
   loop_constraints:
   - cut_joint: leg1_rod_end

@@ -1,5 +1,5 @@
 # Broken on purpose (tests/hybrid/test_hybrid_errors.cpp), against lambda_on_yaw.urdf:
-# A known type that spindle does not implement analytically (the Stewart platform 6UPS).
+# A known type that spindle does not implement analytically (the ACTIVE ANKLE 3RUS2).
 submechanisms:
 - name: yaw_joint
   type: R
@@ -8,7 +8,7 @@ submechanisms:
   jointnames_active: [yaw]
 
 - name: lambda
-  type: 6UPS
+  type: 3RUS2
   file_path: lambda_on_yaw.urdf
   jointnames_spanningtree: [crank, cylinder, piston]
   jointnames_independent: [crank]

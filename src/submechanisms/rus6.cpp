@@ -1,0 +1,592 @@
+#include "spindle/submechanisms/rus6.hpp"
+
+#include "module_geometry.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+
+#include "spindle/algorithms/kinematics.hpp"
+#include "spindle/error.hpp"
+#include "spindle/io/urdf.hpp"
+#include "spindle/submechanisms/numerical.hpp"
+
+namespace spindle {
+
+namespace {
+
+using detail::indexOf;
+using detail::moduleLabel;
+using detail::pointAcceleration;
+using detail::pointAlong;
+using detail::pointVelocity;
+using detail::revoluteTwist;
+using detail::rotation;
+using detail::str;
+
+constexpr int kLegs = 6;
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kJoints = 6 + 3 * kLegs;  // the platform chain and R_i, U_i1, U_i2 per leg
+using VectorQ = Eigen::Matrix<double, kJoints, 1>;
+using MatrixG = Eigen::Matrix<double, kJoints, 6>;
+
+// Below this [× length scale] a distance has collapsed: singular configuration or workspace edge.
+constexpr double kCollapseTolerance = 1e-9;
+// Slack on the URDF limits, so that a pose exactly at a limit is inside.
+constexpr double kLimitSlack = 1e-12;
+
+struct LegRoles {
+  int crank = -1, u1 = -1, u2 = -1, end = -1;  // `end`: the rod-end frame (index into Model::frames)
+};
+
+double wrapAngle(double x) {
+  if (x > kPi) return x - 2.0 * kPi;
+  if (x <= -kPi) return x + 2.0 * kPi;
+  return x;
+}
+
+bool within(const JointLimits& l, double x) { return x >= l.lower - kLimitSlack && x <= l.upper + kLimitSlack; }
+
+std::string vec(const Vector6& x) {
+  std::string s = "(";
+  for (int i = 0; i < 6; ++i) s += str(x[i]) + (i < 5 ? ", " : ")");
+  return s;
+}
+
+// Newton on the IK with step halving (the 6-DOF version of damped_newton.hpp): a full step near
+// the workspace edge can jump to where the IK has no solution. `evaluate(y, u, A_or_null)`
+// returns nullptr or why y is outside the workspace.
+template <typename Evaluate>
+const char* dampedNewton6(Evaluate&& evaluate, const Vector6& u, Vector6& y, int max_iterations, double tolerance) {
+  Vector6 uy;
+  Vector6 u_try;
+  Matrix6 A;
+  if (evaluate(y, uy, &A)) {
+    y.setZero();
+    if (evaluate(y, uy, &A)) return "the reference configuration is outside the workspace";
+  }
+  double res = (u - uy).cwiseAbs().maxCoeff();
+  for (int it = 0; it < max_iterations && res > tolerance; ++it) {
+    const Eigen::PartialPivLU<Matrix6> lu(A);
+    if (!(lu.rcond() > 1e-12)) return "the actuator Jacobian is singular (actuation singularity)";
+    const Vector6 step = lu.solve(u - uy);
+    bool accepted = false;
+    for (double lambda = 1.0; lambda > 1e-3 && !accepted; lambda *= 0.5) {
+      const Vector6 y_try = y + lambda * step;
+      if (evaluate(y_try, u_try, nullptr)) continue;
+      const double res_try = (u - u_try).cwiseAbs().maxCoeff();
+      // Close to convergence rounding may stall the residual; take the full step there anyway.
+      if (res_try < res || (lambda == 1.0 && res < 1e3 * tolerance)) {
+        y = y_try;
+        accepted = true;
+      }
+    }
+    if (!accepted) return "Newton's method stalled (u is outside the workspace?)";
+    evaluate(y, uy, &A);
+    res = (u - uy).cwiseAbs().maxCoeff();
+  }
+  if (!(res <= tolerance)) return "Newton's method did not converge (u is outside the workspace?)";
+  return nullptr;
+}
+
+}  // namespace
+
+// The platform pose in the base frame and the unit twists of the chain joints (base frame, chain
+// order from the base).
+struct Rus6Module::Pose {
+  SE3 T;
+  std::array<Motion, 6> S;
+};
+
+// One leg for a platform pose (base frame).
+struct Rus6Module::LegState {
+  Vector3 k;  // rod end = platform point
+  Vector3 c;  // crank end (U centre)
+  double th = 0.0, u1 = 0.0, u2 = 0.0;
+  Vector3 w0, w1, w2;  // crank and U axes
+  Matrix3 Jinv;        // of J = [w0 × (k − a), w1 × (k − c), w2 × (k − c)]
+};
+
+Rus6Module::Pose Rus6Module::pose(const Vector6& y) const {
+  Pose P;
+  for (std::size_t k = 0; k < chain_.size(); ++k) {
+    const ChainJoint& c = chain_[k];
+    const SE3 Tj = P.T * c.X;
+    const Vector3 w = Tj.R * c.axis;
+    const double x = y[c.yi];
+    if (c.prismatic) {
+      P.S[k] = Motion(Vector3::Zero(), w);
+      P.T = SE3(Tj.R, Tj.p + x * w);
+    } else {
+      P.S[k] = revoluteTwist(w, Tj.p);
+      P.T = SE3(Tj.R * rotation(c.axis, x), Tj.p);
+    }
+  }
+  return P;
+}
+
+SE3 Rus6Module::platformPose(const Vector6& y) const {
+  if (!y.allFinite()) fail("y is not finite");
+  return pose(y).T;
+}
+
+const char* Rus6Module::solveLeg(const Leg& leg, const Pose& P, LegState& l) const {
+  const double tiny = kCollapseTolerance * length_scale_;
+  l.k = P.T.act(leg.p);
+  // The crank end c(θ) on the sphere ‖k − c‖ = L about the platform point, in the crank joint
+  // frame: P cos θ + Q sin θ = R.
+  const Vector3 d = leg.R0.transpose() * (l.k - leg.a);
+  const Vector3& c0 = leg.X1.p;
+  const Vector3 c_par = leg.a0.dot(c0) * leg.a0;
+  const Vector3 c_perp = c0 - c_par;
+  const double Pc = d.dot(c_perp);
+  const double Qc = d.dot(leg.a0.cross(c_perp));
+  const double Rc = 0.5 * (d.squaredNorm() + c0.squaredNorm() - leg.o.squaredNorm()) - d.dot(c_par);
+  const double rho = std::hypot(Pc, Qc);
+  if (!(rho > tiny * tiny)) return "the platform point is on the crank axis";
+  const double ratio = Rc / rho;
+  if (!(std::abs(ratio) <= 1.0)) return "the rod cannot reach the platform point from the crank";
+  l.th = wrapAngle(std::atan2(Qc, Pc) + leg.crank_branch * std::acos(ratio));
+  const Matrix3 R_c = leg.R0 * rotation(leg.a0, l.th);
+  l.w0 = leg.R0 * leg.a0;
+  l.c = leg.a + R_c * c0;
+  const Matrix3 R1 = R_c * leg.X1.R;
+  const Vector3 rod = l.k - l.c;
+  const Vector3 a2 = leg.R12 * leg.a2;
+  if (!pointAlong(leg.a1, a2, leg.R12 * leg.o, R1.transpose() * rod, leg.u_branch, l.u1, l.u2)) {
+    return "the U joint cannot point the rod at the platform point";
+  }
+  l.w1 = R1 * leg.a1;
+  l.w2 = R1 * rotation(leg.a1, l.u1) * a2;
+  Matrix3 J;
+  J << l.w0.cross(l.k - leg.a), l.w1.cross(rod), l.w2.cross(rod);
+  const double det = J.determinant();
+  if (!(std::abs(det) > kCollapseTolerance * length_scale_ * length_scale_ * length_scale_)) {
+    return "the leg is singular (crank and rod aligned, or the rod along its first U axis)";
+  }
+  l.Jinv = J.inverse();
+  if (options_.enforce_leg_limits) {
+    if (!within(leg.lim0, l.th)) return "the crank angle would leave its joint limits";
+    if (!within(leg.lim1, l.u1) || !within(leg.lim2, l.u2)) return "a U angle would leave its joint limits";
+  }
+  return nullptr;
+}
+
+const char* Rus6Module::evaluateActuators(const Vector6& y, Vector6& u, Matrix6* A, int* bad_leg) const {
+  if (!y.allFinite()) return "y is not finite";
+  const Pose P = pose(y);
+  for (int i = 0; i < kLegs; ++i) {
+    LegState l;
+    if (const char* why = solveLeg(legs_[static_cast<std::size_t>(i)], P, l)) {
+      if (bad_leg) *bad_leg = i;
+      return why;
+    }
+    u[i] = l.th;
+    if (!A) continue;
+    for (std::size_t k = 0; k < chain_.size(); ++k) {
+      (*A)(i, chain_[k].yi) = l.Jinv.row(0).dot(pointVelocity(P.S[k], l.k));
+    }
+  }
+  return nullptr;
+}
+
+void Rus6Module::fail(const std::string& reason) const {
+  throw NumericalError(source_.empty() ? spec().file_path : source_, moduleLabel(spec()), reason);
+}
+
+void Rus6Module::failAt(const Vector6& y, const char* why, int bad_leg) const {
+  std::string where;
+  if (bad_leg >= 0) {
+    where = "leg " + std::to_string(bad_leg + 1) + " ('" + spec().active[static_cast<std::size_t>(bad_leg)] + "'): ";
+  }
+  fail("y = " + vec(y) + " is outside the workspace: " + where + why);
+}
+
+Vector6 Rus6Module::actuated(const Vector6& y) const {
+  Vector6 u;
+  int bad = -1;
+  if (const char* why = evaluateActuators(y, u, nullptr, &bad)) failAt(y, why, bad);
+  return u;
+}
+
+Matrix6 Rus6Module::actuatorJacobian(const Vector6& y) const {
+  Vector6 u;
+  Matrix6 A;
+  int bad = -1;
+  if (const char* why = evaluateActuators(y, u, &A, &bad)) failAt(y, why, bad);
+  return A;
+}
+
+double Rus6Module::inverseConditionNumber(const Vector6& y) const {
+  const Eigen::JacobiSVD<Matrix6> svd(actuatorJacobian(y));
+  const Vector6& sv = svd.singularValues();
+  return sv[0] > 0.0 ? sv[5] / sv[0] : 0.0;
+}
+
+const char* Rus6Module::solveForward(const Vector6& u, Vector6& y) const {
+  return dampedNewton6([this](const Vector6& yy, Vector6& uu, Matrix6* A) { return evaluateActuators(yy, uu, A); }, u,
+                       y, options_.max_iterations, options_.tolerance);
+}
+
+ModuleState Rus6Module::createState() const {
+  ModuleState s = Submechanism::createState();
+  const Vector6 zero = Vector6::Zero();
+  closeAt(zero, zero, s);
+  return s;
+}
+
+void Rus6Module::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const {
+  if (y.size() != 6 || yd.size() != 6) fail("closure needs y and ẏ of size 6");
+  const Vector6 y6 = y;
+  const Vector6 yd6 = yd;
+  closeAt(y6, yd6, s);
+}
+
+void Rus6Module::closeAt(const Vector6& y, const Vector6& yd, ModuleState& s) const {
+  if (!y.allFinite() || !yd.allFinite()) fail("y or ẏ is not finite");
+  const Pose P = pose(y);
+  // The platform's twist, and its acceleration at ÿ = 0: each joint's screw moves with the links
+  // before it (Σ_k V_{k−1} × S_k ẏ_k).
+  Motion V_P;
+  Motion A_P;
+  std::array<Motion, 6> S_y;  // the chain's twists in y order
+  for (std::size_t k = 0; k < chain_.size(); ++k) {
+    const Motion Sk = P.S[k] * yd[chain_[k].yi];
+    A_P += V_P.cross(Sk);
+    V_P += Sk;
+    S_y[static_cast<std::size_t>(chain_[k].yi)] = P.S[k];
+  }
+
+  VectorQ q = VectorQ::Zero();
+  VectorQ g = VectorQ::Zero();
+  MatrixG G = MatrixG::Zero();
+  for (const ChainJoint& c : chain_) {
+    q[c.coord] = y[c.yi];
+    G(c.coord, c.yi) = 1.0;
+  }
+
+  for (std::size_t i = 0; i < legs_.size(); ++i) {
+    const Leg& leg = legs_[i];
+    LegState l;
+    if (const char* why = solveLeg(leg, P, l)) failAt(y, why, static_cast<int>(i));
+    q[leg.iR] = l.th;
+    q[leg.iU1] = l.u1;
+    q[leg.iU2] = l.u2;
+    for (int j = 0; j < 6; ++j) {
+      const Vector3 x = l.Jinv * pointVelocity(S_y[static_cast<std::size_t>(j)], l.k);
+      G(leg.iR, j) = x[0];
+      G(leg.iU1, j) = x[1];
+      G(leg.iU2, j) = x[2];
+    }
+    // g: k̈ of the rod end (J ẍ + bias) equals the platform point's acceleration at ÿ = 0.
+    const Vector3 v_k = pointVelocity(V_P, l.k);
+    const Vector3 x = l.Jinv * v_k;
+    const Motion xi0 = revoluteTwist(l.w0, leg.a);
+    const Motion xi1 = revoluteTwist(l.w1, l.c);
+    const Motion xi2 = revoluteTwist(l.w2, l.c);
+    const Motion V1 = x[0] * xi0;
+    const Motion V2 = V1 + x[1] * xi1;
+    const Motion V_R = V2 + x[2] * xi2;
+    const Motion bias = x[1] * V1.cross(xi1) + x[2] * V2.cross(xi2);
+    const Vector3 acc = l.Jinv * (pointAcceleration(A_P, V_P, l.k) - pointVelocity(bias, l.k) - V_R.w.cross(v_k));
+    g[leg.iR] = acc[0];
+    g[leg.iU1] = acc[1];
+    g[leg.iU2] = acc[2];
+  }
+
+  s.y = y;
+  s.q = q;
+  s.G = G;
+  s.g = g;
+  updateActuatorJacobian(s);
+}
+
+void Rus6Module::independentFromActuated(ConstVectorRef u, ModuleState& s) const {
+  if (u.size() != 6) fail("independentFromActuated needs u of size 6");
+  const Vector6 u6 = u;
+  if (!u6.allFinite()) fail("actuator values u are not finite");
+  Vector6 y = s.y.size() == 6 && s.y.allFinite() ? Vector6(s.y) : Vector6::Zero();
+  if (const char* why = solveForward(u6, y)) fail("actuator values u = " + vec(u6) + " rad: " + why);
+  const Vector6 zero = Vector6::Zero();
+  closeAt(y, zero, s);
+}
+
+// Reads the geometry from the URDF with a named ModelError for each way it can fail to be a
+// 6-RUS: a long, linear sequence of checks, which split up would only scatter.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
+Rus6Module::Rus6Module(const ModuleSpec& spec, const std::string& source_file, const Rus6Options& options)
+    : Submechanism(spec, kJoints, kJoints, 6, 6, kLegs,
+                   [&] {
+                     std::vector<int> idx;
+                     for (const std::string& a : spec.active) idx.push_back(indexOf(spec.spanning_tree, a));
+                     return idx;
+                   }()),
+      source_(source_file),
+      options_(options) {
+  const std::string who = moduleLabel(spec);
+  const std::string& file = spec.file_path;
+  const auto count = [](const std::vector<std::string>& v) { return std::to_string(v.size()); };
+  if (file.empty()) throw ModelError(source_file, who, "a 6-RUS module needs a file_path to its URDF");
+  if (spec.spanning_tree.size() != kJoints) {
+    throw ModelError(source_file, who,
+                     "a 6-RUS module has 24 spanning-tree joints (six platform joints and per leg R, U1, U2), not " +
+                         count(spec.spanning_tree));
+  }
+  if (spec.independent.size() != 6) {
+    throw ModelError(source_file, who,
+                     "a 6-RUS module has six independent joints (the platform chain), not " + count(spec.independent));
+  }
+  if (spec.active.size() != kLegs) {
+    throw ModelError(source_file, who, "a 6-RUS module has six active joints (the cranks), not " + count(spec.active));
+  }
+  detail::requireJointsInSpanningTree(spec, source_file, who);
+
+  const Model model = loadUrdf(file);
+  const auto bad = [&](const std::string& reason) { throw ModelError(file, who, reason + "; not a 6-RUS"); };
+  const auto misfit = [&](const std::string& reason) { throw NotClosedForm(file, who, reason); };
+  for (const std::string& j : spec.spanning_tree) {
+    if (std::none_of(model.joint_name.begin(), model.joint_name.end(), [&](const std::string& n) { return n == j; })) {
+      bad("joint '" + j + "' is not in the URDF");
+    }
+  }
+  const auto coord = [&](int body) { return body <= 0 ? -1 : indexOf(spec.spanning_tree, model.joint_name[body]); };
+  const auto inModule = [&](int body) { return coord(body) >= 0; };
+  const auto revolute = [&](int body) { return model.joint_type[body] == JointType::Revolute; };
+  const auto prismatic = [&](int body) { return model.joint_type[body] == JointType::Prismatic; };
+  const auto moduleChildren = [&](int body) {
+    std::vector<int> out;
+    for (int k : model.children[body]) {
+      if (inModule(k)) out.push_back(k);
+    }
+    return out;
+  };
+  const auto independent = [&](int body) { return body > 0 && indexOf(spec.independent, model.joint_name[body]) >= 0; };
+
+  // The platform chain: the independent joint whose parent is outside the module, then each
+  // next one on the previous one's link.
+  int first = -1;
+  for (const std::string& name : spec.independent) {
+    const int j = model.jointIndex(name);
+    if (!inModule(model.parent[j])) {
+      if (first >= 0) {
+        bad("independent joints '" + model.joint_name[first] + "' and '" + name +
+            "' both hang from outside the module");
+      }
+      first = j;
+    }
+  }
+  if (first < 0) bad("no independent joint hangs from the module's base link");
+  const int base = model.parent[first];
+  int body = first;
+  for (std::size_t k = 0; k < chain_.size(); ++k) {
+    if (!independent(body)) {
+      bad("the independent joints must form one chain of six joints from the base link; '" + model.joint_name[body] +
+          "' follows '" + model.joint_name[model.parent[body]] + "'");
+    }
+    if (!revolute(body) && !prismatic(body)) {
+      bad("platform joint '" + model.joint_name[body] + "' must be revolute or prismatic");
+    }
+    ChainJoint& c = chain_[k];
+    c.X = model.joint_placement[body];
+    c.axis = model.axis[body];
+    c.prismatic = prismatic(body);
+    c.coord = coord(body);
+    c.yi = indexOf(spec.independent, model.joint_name[body]);
+    const std::vector<int> next = moduleChildren(body);
+    if (k + 1 < chain_.size()) {
+      if (next.size() != 1) {
+        bad("platform joint '" + model.joint_name[body] +
+            "' must carry exactly one module joint (the next platform joint)");
+      }
+      body = next[0];
+    } else if (!next.empty()) {
+      bad("'" + model.joint_name[next[0]] + "' hangs from the platform; the legs end in spherical cut joints");
+    }
+  }
+  const int platform = body;
+  base_link_ = model.body_name[base];
+  platform_link_ = model.body_name[platform];
+
+  std::vector<LegRoles> chains;
+  for (int b : model.children[base]) {
+    if (b == first || !inModule(b)) continue;
+    LegRoles c;
+    c.crank = b;
+    const std::vector<int> k0 = moduleChildren(b);
+    if (!revolute(b) || k0.size() != 1)
+      bad("'" + model.joint_name[b] + "' must be a revolute with one child joint (R_i)");
+    c.u1 = k0[0];
+    const std::vector<int> k1 = moduleChildren(c.u1);
+    if (!revolute(c.u1) || k1.size() != 1) {
+      bad("'" + model.joint_name[c.u1] + "' must be a revolute with one child joint (U_i1)");
+    }
+    c.u2 = k1[0];
+    if (!revolute(c.u2) || !moduleChildren(c.u2).empty()) {
+      bad("'" + model.joint_name[c.u2] + "' must be a revolute ending the leg (U_i2)");
+    }
+    for (std::size_t f = 0; f < model.frames.size(); ++f) {
+      const Frame& fr = model.frames[f];
+      if (fr.body != c.u2 || fr.name == model.body_name[c.u2]) continue;
+      if (c.end >= 0)
+        bad("the rod link '" + model.body_name[c.u2] + "' must carry exactly one fixed link (the rod end)");
+      c.end = static_cast<int>(f);
+    }
+    if (c.end < 0) bad("the rod link '" + model.body_name[c.u2] + "' carries no fixed link marking the rod end");
+    chains.push_back(c);
+  }
+  if (chains.size() != kLegs) {
+    bad("the base link '" + base_link_ +
+        "' must carry exactly six legs R_i-U_i1-U_i2 besides the platform chain, not " + std::to_string(chains.size()));
+  }
+
+  Data data(model);
+  forwardKinematics(model, data, model.neutral());
+  const SE3 base_inv = data.oMi[base].inverse();
+  for (SE3& T : data.oMi) T = base_inv * T;
+  const SE3 T_p0_inv = data.oMi[platform].inverse();
+  const auto rodEnd = [&](const LegRoles& c) {
+    return (data.oMi[c.u2] * model.frames[static_cast<std::size_t>(c.end)].placement).p;
+  };
+
+  length_scale_ = 0.0;
+  for (const LegRoles& c : chains) length_scale_ = std::max(length_scale_, (rodEnd(c) - data.oMi[c.crank].p).norm());
+  if (!(length_scale_ > 0.0)) bad("the legs have zero length at q = 0");
+
+  for (std::size_t i = 0; i < legs_.size(); ++i) {
+    const std::string& crank = spec.active[i];
+    const int r = model.jointIndex(crank);
+    const auto chain = std::find_if(chains.begin(), chains.end(), [&](const LegRoles& c) { return c.crank == r; });
+    if (chain == chains.end()) bad("active joint '" + crank + "' is not the crank of a leg");
+    Leg& leg = legs_[i];
+    const int u1 = chain->u1;
+    const int u2 = chain->u2;
+    leg.iR = coord(r);
+    leg.iU1 = coord(u1);
+    leg.iU2 = coord(u2);
+    leg.lim0 = model.limits[r];
+    leg.lim1 = model.limits[u1];
+    leg.lim2 = model.limits[u2];
+    const SE3& X0 = model.joint_placement[r];
+    const SE3& X12 = model.joint_placement[u2];
+    if (X12.p.norm() > kCollapseTolerance * length_scale_) {
+      misfit("'" + model.joint_name[u1] + "' and '" + model.joint_name[u2] + "' do not share their origin (" +
+             str(X12.p.norm()) + " m apart): no universal joint at the crank end");
+    }
+    leg.a = X0.p;
+    leg.R0 = X0.R;
+    leg.a0 = model.axis[r];
+    leg.X1 = model.joint_placement[u1];
+    leg.a1 = model.axis[u1];
+    leg.R12 = X12.R;
+    leg.a2 = model.axis[u2];
+    if (leg.a1.cross(leg.R12 * leg.a2).norm() < 1e-6) {
+      misfit("'" + model.joint_name[u1] + "' and '" + model.joint_name[u2] + "' have parallel axes");
+    }
+    leg.o = model.frames[static_cast<std::size_t>(chain->end)].placement.p;
+    if (!(leg.o.norm() > kCollapseTolerance * length_scale_)) bad("the rod of crank '" + crank + "' has zero length");
+    // The rod end at q = 0 is a point of the platform.
+    leg.p = T_p0_inv.act(rodEnd(*chain));
+    // The crank branch: of θ = atan2(Q, P) ± acos(R/ρ) the one that is 0 at q = 0.
+    const Vector3 d = leg.R0.transpose() * (rodEnd(*chain) - leg.a);
+    const Vector3 c_perp = leg.X1.p - leg.a0.dot(leg.X1.p) * leg.a0;
+    const double phase = std::atan2(d.dot(leg.a0.cross(c_perp)), d.dot(c_perp));
+    if (std::abs(phase) < 1e-6) misfit("the crank '" + crank + "' is singular at q = 0 (crank and rod aligned)");
+    leg.crank_branch = phase > 0.0 ? -1.0 : 1.0;
+    const Vector3 l0 = leg.R12 * leg.o;
+    const Vector3 w = leg.a1.cross(leg.R12 * leg.a2);
+    const double side = w.dot(l0) / (w.norm() * l0.norm());
+    if (std::abs(side) < 1e-6) misfit("the U joint of crank '" + crank + "' is singular at q = 0");
+    leg.u_branch = side > 0.0 ? 1.0 : -1.0;
+  }
+
+  // The chain must move the platform in six independent directions at q = 0.
+  const Pose P0 = pose(Vector6::Zero());
+  Matrix6 S0;
+  for (std::size_t k = 0; k < chain_.size(); ++k) S0.col(static_cast<Eigen::Index>(k)) = P0.S[k].toVector();
+  const Eigen::JacobiSVD<Matrix6> svd_chain(S0);
+  if (!(svd_chain.singularValues()[5] > 1e-6 * svd_chain.singularValues()[0])) {
+    bad("the six platform joints do not move the platform in six independent directions at q = 0");
+  }
+
+  // The reference configuration must close at q = 0 and be no actuation singularity.
+  ModuleState s0 = Submechanism::createState();
+  const Vector6 zero = Vector6::Zero();
+  try {
+    closeAt(zero, zero, s0);
+  } catch (const NumericalError& e) {
+    misfit(std::string("y = 0 is outside the workspace: ") + e.reason());
+  }
+  if (s0.q.cwiseAbs().maxCoeff() > 1e-9) {
+    misfit("the closed form does not reproduce q = 0 at y = 0 (off by " + str(s0.q.cwiseAbs().maxCoeff()) + ")");
+  }
+  const Matrix6 A0 = s0.Gu;
+  const Eigen::JacobiSVD<Matrix6> svd(A0);
+  if (!(svd.singularValues()[5] > 1e-6 * svd.singularValues()[0])) {
+    bad("the cranks do not determine the platform at q = 0 (singular actuator Jacobian): do the rods end on link '" +
+        platform_link_ + "'?");
+  }
+}
+
+namespace {
+
+// The module as NUMERICAL: a spherical cut joint at each rod end (the link fixed to U_i2),
+// constraining its three translations relative to the platform link.
+SubmechanismPtr numericalRus(const ModuleSpec& spec, const std::string& source_file, const std::string& why) {
+  const Model model = loadUrdf(spec.file_path);
+  // The platform: the independent joint that carries no other independent joint.
+  int platform = -1;
+  for (const std::string& name : spec.independent) {
+    const int j = model.jointIndex(name);
+    const bool carries = std::any_of(spec.independent.begin(), spec.independent.end(),
+                                     [&](const std::string& o) { return model.parent[model.jointIndex(o)] == j; });
+    if (!carries) platform = j;
+  }
+  const auto moduleChild = [&](int body) {
+    for (int k : model.children[body]) {
+      if (indexOf(spec.spanning_tree, model.joint_name[k]) >= 0) return k;
+    }
+    return -1;
+  };
+  ModuleSpec num = spec;
+  num.type = "NUMERICAL";
+  num.loop_constraints.clear();
+  for (const std::string& a : spec.active) {
+    const int u2 = moduleChild(moduleChild(model.jointIndex(a)));
+    LoopConstraintSpec lc;
+    lc.cut_joint = a + "_rod_end";
+    for (const Frame& fr : model.frames) {
+      if (fr.body == u2 && fr.name != model.body_name[u2]) lc.predecessor_body = fr.name;
+    }
+    lc.successor_body = model.body_name[platform];
+    for (int k = 0; k < 3; ++k) {
+      ConstraintAxis ax;
+      ax.name = std::string("translation ") + "xyz"[k];
+      ax.axis[3 + k] = 1.0;
+      lc.axes.push_back(ax);
+    }
+    num.loop_constraints.push_back(lc);
+  }
+  const bool is_tree = model.nv > static_cast<int>(spec.spanning_tree.size());
+  std::string tree_file;
+  if (is_tree) {
+    tree_file = spec.file_path;
+    num.file_path.clear();
+  }
+  auto mod = std::make_shared<NumericalModule>(num, source_file, tree_file);
+  mod->addNote(moduleLabel(spec) + ": " + why +
+               "; closed numerically with spherical cut joints (three translations) at the rod ends instead");
+  return mod;
+}
+
+}  // namespace
+
+SubmechanismPtr createRus6Module(const ModuleSpec& spec, const std::string& source_file) {
+  try {
+    return std::make_shared<Rus6Module>(spec, source_file);
+  } catch (const Rus6Module::NotClosedForm& e) {
+    return numericalRus(spec, source_file, e.reason());
+  }
+}
+
+}  // namespace spindle
