@@ -1,6 +1,7 @@
-// Timing of the 6-UPS Stewart–Gough platform's loop closure (models/spindle/stewart): γ, G and g
-// per call, the analytical module against its NUMERICAL twin (spherical cut joints), and the
-// forward map u → y (Newton on the closed-form IK).
+// Timing of the Stewart–Gough platforms' loop closure (models/spindle/stewart, 6-UPS, and
+// models/spindle/stewart_rus, 6-RUS): γ, G and g per call, the analytical module against its
+// NUMERICAL twin (spherical cut joints), and the 6-UPS forward map u → y (Newton on the
+// closed-form IK).
 //
 //   build/dev/bench/bench_stewart [--benchmark_repetitions=5 --benchmark_report_aggregates_only=true]
 //
@@ -27,13 +28,19 @@ using namespace spindle;
 std::string modelPath(const std::string& relative) { return std::string(SPINDLE_MODELS_DIR) + "/" + relative; }
 
 SubmechanismPtr load(const std::string& yml) {
-  const SubmechanismFile f = loadSubmechanismFile(modelPath("spindle/stewart/" + yml));
+  const SubmechanismFile f = loadSubmechanismFile(modelPath(yml));
   return createSubmechanism(f.modules.at(0), f.path);
 }
 
 const SubmechanismPtr& module(bool analytical) {
-  static const SubmechanismPtr a = load("stewart_6ups.yml");
-  static const SubmechanismPtr n = load("stewart_6ups_numerical.yml");
+  static const SubmechanismPtr a = load("spindle/stewart/stewart_6ups.yml");
+  static const SubmechanismPtr n = load("spindle/stewart/stewart_6ups_numerical.yml");
+  return analytical ? a : n;
+}
+
+const SubmechanismPtr& rusModule(bool analytical) {
+  static const SubmechanismPtr a = load("spindle/stewart_rus/stewart_6rus.yml");
+  static const SubmechanismPtr n = load("spindle/stewart_rus/stewart_6rus_numerical.yml");
   return analytical ? a : n;
 }
 
@@ -60,8 +67,7 @@ std::vector<VectorX> trackingPoses() {
   return out;
 }
 
-void closure(benchmark::State& state, bool analytical, bool tracking) {
-  const Submechanism& mod = *module(analytical);
+void closure(benchmark::State& state, const Submechanism& mod, bool tracking) {
   const std::vector<VectorX> ys = tracking ? trackingPoses() : randomPoses();
   const VectorX yd = VectorX::Constant(6, 0.3);
   ModuleState s = mod.createState();
@@ -88,10 +94,12 @@ void forwardMap(benchmark::State& state, bool analytical) {
   }
 }
 
-void BM_StewartClosure_Analytical_Random(benchmark::State& s) { closure(s, true, false); }
-void BM_StewartClosure_Numerical_Random(benchmark::State& s) { closure(s, false, false); }
-void BM_StewartClosure_Analytical_Tracking(benchmark::State& s) { closure(s, true, true); }
-void BM_StewartClosure_Numerical_Tracking(benchmark::State& s) { closure(s, false, true); }
+void BM_StewartClosure_Analytical_Random(benchmark::State& s) { closure(s, *module(true), false); }
+void BM_StewartClosure_Numerical_Random(benchmark::State& s) { closure(s, *module(false), false); }
+void BM_StewartClosure_Analytical_Tracking(benchmark::State& s) { closure(s, *module(true), true); }
+void BM_StewartClosure_Numerical_Tracking(benchmark::State& s) { closure(s, *module(false), true); }
+void BM_Stewart6RusClosure_Analytical_Random(benchmark::State& s) { closure(s, *rusModule(true), false); }
+void BM_Stewart6RusClosure_Numerical_Random(benchmark::State& s) { closure(s, *rusModule(false), false); }
 void BM_StewartForwardMap_Analytical_Tracking(benchmark::State& s) { forwardMap(s, true); }
 void BM_StewartForwardMap_Numerical_Tracking(benchmark::State& s) { forwardMap(s, false); }
 
@@ -101,6 +109,8 @@ BENCHMARK(BM_StewartClosure_Analytical_Random);
 BENCHMARK(BM_StewartClosure_Numerical_Random);
 BENCHMARK(BM_StewartClosure_Analytical_Tracking);
 BENCHMARK(BM_StewartClosure_Numerical_Tracking);
+BENCHMARK(BM_Stewart6RusClosure_Analytical_Random);
+BENCHMARK(BM_Stewart6RusClosure_Numerical_Random);
 BENCHMARK(BM_StewartForwardMap_Analytical_Tracking);
 BENCHMARK(BM_StewartForwardMap_Numerical_Tracking);
 

@@ -414,8 +414,9 @@ Rus6Module::Rus6Module(const ModuleSpec& spec, const std::string& source_file, c
     LegRoles c;
     c.crank = b;
     const std::vector<int> k0 = moduleChildren(b);
-    if (!revolute(b) || k0.size() != 1)
+    if (!revolute(b) || k0.size() != 1) {
       bad("'" + model.joint_name[b] + "' must be a revolute with one child joint (R_i)");
+    }
     c.u1 = k0[0];
     const std::vector<int> k1 = moduleChildren(c.u1);
     if (!revolute(c.u1) || k1.size() != 1) {
@@ -428,8 +429,9 @@ Rus6Module::Rus6Module(const ModuleSpec& spec, const std::string& source_file, c
     for (std::size_t f = 0; f < model.frames.size(); ++f) {
       const Frame& fr = model.frames[f];
       if (fr.body != c.u2 || fr.name == model.body_name[c.u2]) continue;
-      if (c.end >= 0)
+      if (c.end >= 0) {
         bad("the rod link '" + model.body_name[c.u2] + "' must carry exactly one fixed link (the rod end)");
+      }
       c.end = static_cast<int>(f);
     }
     if (c.end < 0) bad("the rod link '" + model.body_name[c.u2] + "' carries no fixed link marking the rod end");
