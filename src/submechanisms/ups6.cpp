@@ -1,6 +1,7 @@
 #include "spindle/submechanisms/ups6.hpp"
 
 #include "module_geometry.hpp"
+#include "stewart_common.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -24,6 +25,7 @@ using detail::pointVelocity;
 using detail::revoluteTwist;
 using detail::rotation;
 using detail::str;
+using detail::withinLimits;
 
 constexpr int kLegs = 6;
 constexpr int kJoints = 6 + 3 * kLegs;  // the platform chain and U_i1, U_i2, P_i per leg
@@ -32,65 +34,14 @@ using MatrixG = Eigen::Matrix<double, kJoints, 6>;
 
 // Below this [× length scale] a distance has collapsed: singular configuration or workspace edge.
 constexpr double kCollapseTolerance = 1e-9;
-// Slack on the URDF limits, so that a pose exactly at a limit is inside.
-constexpr double kLimitSlack = 1e-12;
 
 struct LegRoles {
   int u1 = -1, u2 = -1, act = -1;
 };
 
-bool within(const JointLimits& l, double x) { return x >= l.lower - kLimitSlack && x <= l.upper + kLimitSlack; }
-
-std::string vec(const Vector6& x) {
-  std::string s = "(";
-  for (int i = 0; i < 6; ++i) s += str(x[i]) + (i < 5 ? ", " : ")");
-  return s;
-}
-
-// Newton on the IK with step halving (the 6-DOF version of damped_newton.hpp): a full step near
-// the workspace edge can jump to where the IK has no solution. `evaluate(y, u, A_or_null)`
-// returns nullptr or why y is outside the workspace.
-template <typename Evaluate>
-const char* dampedNewton6(Evaluate&& evaluate, const Vector6& u, Vector6& y, int max_iterations, double tolerance) {
-  Vector6 uy;
-  Vector6 u_try;
-  Matrix6 A;
-  if (evaluate(y, uy, &A)) {
-    y.setZero();
-    if (evaluate(y, uy, &A)) return "the reference configuration is outside the workspace";
-  }
-  double res = (u - uy).cwiseAbs().maxCoeff();
-  for (int it = 0; it < max_iterations && res > tolerance; ++it) {
-    const Eigen::PartialPivLU<Matrix6> lu(A);
-    if (!(lu.rcond() > 1e-12)) return "the actuator Jacobian is singular (actuation singularity)";
-    const Vector6 step = lu.solve(u - uy);
-    bool accepted = false;
-    for (double lambda = 1.0; lambda > 1e-3 && !accepted; lambda *= 0.5) {
-      const Vector6 y_try = y + lambda * step;
-      if (evaluate(y_try, u_try, nullptr)) continue;
-      const double res_try = (u - u_try).cwiseAbs().maxCoeff();
-      // Close to convergence rounding may stall the residual; take the full step there anyway.
-      if (res_try < res || (lambda == 1.0 && res < 1e3 * tolerance)) {
-        y = y_try;
-        accepted = true;
-      }
-    }
-    if (!accepted) return "Newton's method stalled (u is outside the workspace?)";
-    evaluate(y, uy, &A);
-    res = (u - uy).cwiseAbs().maxCoeff();
-  }
-  if (!(res <= tolerance)) return "Newton's method did not converge (u is outside the workspace?)";
-  return nullptr;
-}
-
 }  // namespace
 
-// The platform pose in the base frame and the unit twists of the chain joints (base frame, chain
-// order from the base).
-struct Ups6Module::Pose {
-  SE3 T;
-  std::array<Motion, 6> S;
-};
+struct Ups6Module::Pose : detail::PlatformPose {};
 
 // One leg for a platform pose (base frame).
 struct Ups6Module::LegState {
@@ -101,23 +52,7 @@ struct Ups6Module::LegState {
   Matrix3 Jinv;        // of J = [w1 × (k − b), w2 × (k − b), w3]
 };
 
-Ups6Module::Pose Ups6Module::pose(const Vector6& y) const {
-  Pose P;
-  for (std::size_t k = 0; k < chain_.size(); ++k) {
-    const ChainJoint& c = chain_[k];
-    const SE3 Tj = P.T * c.X;
-    const Vector3 w = Tj.R * c.axis;
-    const double x = y[c.yi];
-    if (c.prismatic) {
-      P.S[k] = Motion(Vector3::Zero(), w);
-      P.T = SE3(Tj.R, Tj.p + x * w);
-    } else {
-      P.S[k] = revoluteTwist(w, Tj.p);
-      P.T = SE3(Tj.R * rotation(c.axis, x), Tj.p);
-    }
-  }
-  return P;
-}
+Ups6Module::Pose Ups6Module::pose(const Vector6& y) const { return Pose{detail::platformPoseOf(chain_, y)}; }
 
 SE3 Ups6Module::platformPose(const Vector6& y) const {
   if (!y.allFinite()) fail("y is not finite");
@@ -151,9 +86,13 @@ const char* Ups6Module::solveLeg(const Leg& leg, const Pose& P, LegState& l) con
   }
   l.Jinv = J.inverse();
   if (options_.enforce_leg_limits) {
-    if (l.stroke < leg.lim_act.lower - kLimitSlack) return "the rod would be too short (stroke below its lower limit)";
-    if (l.stroke > leg.lim_act.upper + kLimitSlack) return "the rod would be too long (stroke above its upper limit)";
-    if (!within(leg.lim1, l.u1) || !within(leg.lim2, l.u2)) return "a U angle would leave its joint limits";
+    if (l.stroke < leg.lim_act.lower - detail::kLimitSlack) {
+      return "the rod would be too short (stroke below its lower limit)";
+    }
+    if (l.stroke > leg.lim_act.upper + detail::kLimitSlack) {
+      return "the rod would be too long (stroke above its upper limit)";
+    }
+    if (!withinLimits(leg.lim1, l.u1) || !withinLimits(leg.lim2, l.u2)) return "a U angle would leave its joint limits";
   }
   return nullptr;
 }
@@ -185,7 +124,7 @@ void Ups6Module::failAt(const Vector6& y, const char* why, int bad_leg) const {
   if (bad_leg >= 0) {
     where = "leg " + std::to_string(bad_leg + 1) + " ('" + spec().active[static_cast<std::size_t>(bad_leg)] + "'): ";
   }
-  fail("y = " + vec(y) + " is outside the workspace: " + where + why);
+  fail("y = " + detail::vec6(y) + " is outside the workspace: " + where + why);
 }
 
 Vector6 Ups6Module::actuated(const Vector6& y) const {
@@ -220,8 +159,9 @@ double Ups6Module::inverseConditionNumber(const Vector6& y) const {
 }
 
 const char* Ups6Module::solveForward(const Vector6& u, Vector6& y) const {
-  return dampedNewton6([this](const Vector6& yy, Vector6& uu, Matrix6* A) { return evaluateActuators(yy, uu, A); }, u,
-                       y, options_.max_iterations, options_.tolerance);
+  return detail::dampedNewton6(
+      [this](const Vector6& yy, Vector6& uu, Matrix6* A) { return evaluateActuators(yy, uu, A); }, u, y,
+      options_.max_iterations, options_.tolerance);
 }
 
 ModuleState Ups6Module::createState() const {
@@ -241,17 +181,10 @@ void Ups6Module::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) co
 void Ups6Module::closeAt(const Vector6& y, const Vector6& yd, ModuleState& s) const {
   if (!y.allFinite() || !yd.allFinite()) fail("y or ẏ is not finite");
   const Pose P = pose(y);
-  // The platform's twist, and its acceleration at ÿ = 0: each joint's screw moves with the links
-  // before it (Σ_k V_{k−1} × S_k ẏ_k).
   Motion V_P;
   Motion A_P;
   std::array<Motion, 6> S_y;  // the chain's twists in y order
-  for (std::size_t k = 0; k < chain_.size(); ++k) {
-    const Motion Sk = P.S[k] * yd[chain_[k].yi];
-    A_P += V_P.cross(Sk);
-    V_P += Sk;
-    S_y[static_cast<std::size_t>(chain_[k].yi)] = P.S[k];
-  }
+  detail::platformMotion(chain_, P, yd, V_P, A_P, S_y);
 
   VectorQ q = VectorQ::Zero();
   VectorQ g = VectorQ::Zero();
@@ -302,7 +235,7 @@ void Ups6Module::independentFromActuated(ConstVectorRef u, ModuleState& s) const
   const Vector6 u6 = u;
   if (!u6.allFinite()) fail("actuator values u are not finite");
   Vector6 y = s.y.size() == 6 && s.y.allFinite() ? Vector6(s.y) : Vector6::Zero();
-  if (const char* why = solveForward(u6, y)) fail("actuator values u = " + vec(u6) + " m: " + why);
+  if (const char* why = solveForward(u6, y)) fail("actuator values u = " + detail::vec6(u6) + " m: " + why);
   const Vector6 zero = Vector6::Zero();
   closeAt(y, zero, s);
 }
@@ -356,50 +289,10 @@ Ups6Module::Ups6Module(const ModuleSpec& spec, const std::string& source_file, c
     }
     return out;
   };
-  const auto independent = [&](int body) { return body > 0 && indexOf(spec.independent, model.joint_name[body]) >= 0; };
-
-  // The platform chain: the independent joint whose parent is outside the module, then each
-  // next one on the previous one's link.
-  int first = -1;
-  for (const std::string& name : spec.independent) {
-    const int j = model.jointIndex(name);
-    if (!inModule(model.parent[j])) {
-      if (first >= 0) {
-        bad("independent joints '" + model.joint_name[first] + "' and '" + name +
-            "' both hang from outside the module");
-      }
-      first = j;
-    }
-  }
-  if (first < 0) bad("no independent joint hangs from the module's base link");
-  const int base = model.parent[first];
-  int body = first;
-  for (std::size_t k = 0; k < chain_.size(); ++k) {
-    if (!independent(body)) {
-      bad("the independent joints must form one chain of six joints from the base link; '" + model.joint_name[body] +
-          "' follows '" + model.joint_name[model.parent[body]] + "'");
-    }
-    if (!revolute(body) && !prismatic(body)) {
-      bad("platform joint '" + model.joint_name[body] + "' must be revolute or prismatic");
-    }
-    ChainJoint& c = chain_[k];
-    c.X = model.joint_placement[body];
-    c.axis = model.axis[body];
-    c.prismatic = prismatic(body);
-    c.coord = coord(body);
-    c.yi = indexOf(spec.independent, model.joint_name[body]);
-    const std::vector<int> next = moduleChildren(body);
-    if (k + 1 < chain_.size()) {
-      if (next.size() != 1) {
-        bad("platform joint '" + model.joint_name[body] +
-            "' must carry exactly one module joint (the next platform joint)");
-      }
-      body = next[0];
-    } else if (!next.empty()) {
-      bad("'" + model.joint_name[next[0]] + "' hangs from the platform; the legs end in spherical cut joints");
-    }
-  }
-  const int platform = body;
+  const detail::PlatformChainRoles roles = detail::readPlatformChain(model, spec, chain_, bad);
+  const int first = roles.first;
+  const int base = roles.base;
+  const int platform = roles.platform;
   base_link_ = model.body_name[base];
   platform_link_ = model.body_name[platform];
 
@@ -512,44 +405,12 @@ Ups6Module::Ups6Module(const ModuleSpec& spec, const std::string& source_file, c
 
 namespace {
 
-// The module as NUMERICAL: a spherical cut joint at each rod end (the origin of the P_i child
-// link), constraining its three translations relative to the platform link.
+// The module as NUMERICAL: the rod end of leg i is the origin of the P_i child link.
 SubmechanismPtr numericalUps(const ModuleSpec& spec, const std::string& source_file, const std::string& why) {
   const Model model = loadUrdf(spec.file_path);
-  // The platform: the independent joint that carries no other independent joint.
-  int platform = -1;
-  for (const std::string& name : spec.independent) {
-    const int j = model.jointIndex(name);
-    const bool carries = std::any_of(spec.independent.begin(), spec.independent.end(),
-                                     [&](const std::string& o) { return model.parent[model.jointIndex(o)] == j; });
-    if (!carries) platform = j;
-  }
-  ModuleSpec num = spec;
-  num.type = "NUMERICAL";
-  num.loop_constraints.clear();
-  for (const std::string& a : spec.active) {
-    LoopConstraintSpec lc;
-    lc.cut_joint = a + "_rod_end";
-    lc.predecessor_body = model.body_name[model.jointIndex(a)];
-    lc.successor_body = model.body_name[platform];
-    for (int k = 0; k < 3; ++k) {
-      ConstraintAxis ax;
-      ax.name = std::string("translation ") + "xyz"[k];
-      ax.axis[3 + k] = 1.0;
-      lc.axes.push_back(ax);
-    }
-    num.loop_constraints.push_back(lc);
-  }
-  const bool is_tree = model.nv > static_cast<int>(spec.spanning_tree.size());
-  std::string tree_file;
-  if (is_tree) {
-    tree_file = spec.file_path;
-    num.file_path.clear();
-  }
-  auto mod = std::make_shared<NumericalModule>(num, source_file, tree_file);
-  mod->addNote(moduleLabel(spec) + ": " + why +
-               "; closed numerically with spherical cut joints (three translations) at the rod ends instead");
-  return mod;
+  std::vector<std::string> rod_ends;
+  for (const std::string& a : spec.active) rod_ends.push_back(model.body_name[model.jointIndex(a)]);
+  return detail::numericalStewart(spec, source_file, model, rod_ends, why);
 }
 
 }  // namespace

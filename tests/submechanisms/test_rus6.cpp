@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <random>
+#include <sstream>
 
 #include "../algorithms/fd.hpp"
 #include "spindle/error.hpp"
@@ -221,6 +223,25 @@ TEST(Rus6Module, RejectsTreesThatAreNotA6Rus) {
   ups.type = "6-RUS";
   ups.active = {"leg1_u1", "leg2_u1", "leg3_u1", "leg4_u1", "leg5_u1", "leg6_u1"};
   expectModelError(ups, "must be a revolute ending the leg");
+  // U revolutes with separate origins: the topology fits, the closed form does not; the registry
+  // closes it numerically (spherical cuts at the rod-end links) with a note.
+  std::ifstream in(modelFile("stewart_6rus.urdf"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  const std::string key = "<joint name=\"leg4_u2\" type=\"revolute\">\n    <origin xyz=\"0.0 0.0 0.0\"";
+  const std::size_t at = urdf.find(key);
+  ASSERT_NE(at, std::string::npos);
+  urdf.replace(at, key.size(), "<joint name=\"leg4_u2\" type=\"revolute\">\n    <origin xyz=\"0.003 0.0 0.0\"");
+  s = good;
+  s.file_path = test::writeTempFile("spindle_stewart_rus_u_offset.urdf", urdf);
+  const SubmechanismPtr m = createSubmechanism(s, "test.yml");
+  EXPECT_EQ(m->typeName(), "NUMERICAL");
+  ASSERT_EQ(m->notes().size(), 1u);
+  EXPECT_NE(m->notes()[0].find("do not share their origin"), std::string::npos) << m->notes()[0];
+  ModuleState st = m->createState();
+  m->closure(VectorX::Constant(6, 0.01), VectorX::Zero(6), st);
+  EXPECT_LT(maxAbs(dynamic_cast<const NumericalModule&>(*m).residual(st.q)), 1e-10);
 }
 
 TEST(Rus6Hybrid, LoadsAndRoundTripsTheDynamics) {

@@ -10,6 +10,7 @@
 #include "spindle/error.hpp"
 #include "spindle/model/joint.hpp"
 #include "spindle/spatial/se3.hpp"
+#include "spindle/submechanisms/platform_chain.hpp"
 #include "spindle/submechanisms/submechanism.hpp"
 
 namespace spindle {
@@ -65,13 +66,7 @@ class Ups6Module final : public Submechanism {
   };
 
   /// One joint of the platform chain (base outward), resolved from the URDF.
-  struct ChainJoint {
-    SE3 X;                   ///< joint placement in the parent link frame
-    Vector3 axis;            ///< joint axis in the joint frame
-    bool prismatic = false;  ///< prismatic (else revolute)
-    int coord = -1;          ///< module coordinate (index into q)
-    int yi = -1;             ///< position in y (spec.independent order)
-  };
+  using ChainJoint = PlatformJoint;
 
   /// Loads spec.file_path (the module URDF or a spanning tree containing the module);
   /// `source_file` names the submechanism file in messages. Throws ModelError (naming the URDF,
