@@ -4,6 +4,7 @@
 #include <regex>
 
 #include "spindle/error.hpp"
+#include "spindle/submechanisms/active_ankle.hpp"
 #include "spindle/submechanisms/numerical.hpp"
 #include "spindle/submechanisms/rrpr.hpp"
 #include "spindle/submechanisms/serial.hpp"
@@ -32,7 +33,7 @@ const std::vector<AnalyticalType>& analyticalTypes() {
       {"2-SPU+1U", {"2SPU+1U", "2-SPU+1U"}, createSpu2u1Module},
       {"2-SU[RRPR]+1U", {"2SURRPR+1U", "2SU[RRPR]+1U", "2-SU[RRPR]+1U", "2SPU+2RSU+1U"}, nullptr},
       {"6-UPS", {"6UPS", "6-UPS"}, nullptr},
-      {"3-R[2-SS]", {"3RUS2", "3RUS2_ANKLE", "3-R[2-SS]", "3R2SS", "ACTIVE_ANKLE"}, nullptr},
+      {"3-R[2-SS]", {"3RUS2", "3RUS2_ANKLE", "3-R[2-SS]", "3R2SS", "ACTIVE_ANKLE"}, createActiveAnkleModule},
       {"TRANSMISSION", {"TRANSMISSION"}, createTransmissionModule},
       {"PARALLELOGRAMCHAIN", {"PARALLELOGRAMCHAIN"}, nullptr},
   };

@@ -1,0 +1,368 @@
+// The ACTIVE ANKLE 3-R[2-SS] (book ch. 5): the book's algorithms (SPHINT, IKM, IKM*, TFKM*, RIKM)
+// against the printed and derived numbers (notes ch3-5 §3, test vectors 19–24), the forward
+// kinematics, the analytical module against its NUMERICAL twin (spherical cut joints), finite
+// differences, workspace errors and the hybrid dynamics of models/spindle/active_ankle.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "../algorithms/fd.hpp"
+#include "spindle/error.hpp"
+#include "spindle/hybrid/algorithms.hpp"
+#include "spindle/hybrid/hybrid_data.hpp"
+#include "spindle/hybrid/hybrid_model.hpp"
+#include "spindle/io/submechanism_file.hpp"
+#include "spindle/submechanisms/active_ankle.hpp"
+#include "spindle/submechanisms/numerical.hpp"
+#include "spindle/submechanisms/registry.hpp"
+#include "test_models.hpp"
+
+using namespace spindle;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kMm = 1e-3;
+
+// The book's dimensions d = r = 35 mm, l = 100 mm.
+const ActiveAnkleGeometry& book() {
+  static const ActiveAnkleGeometry g = ActiveAnkleGeometry::book(35 * kMm, 35 * kMm, 100 * kMm);
+  return g;
+}
+
+double maxAbs(const MatrixX& a) { return a.cwiseAbs().maxCoeff(); }
+
+std::string yml(const std::string& name) { return test::modelPath("spindle/active_ankle/" + name); }
+
+ModuleSpec moduleSpec(const std::string& file) { return loadSubmechanismFile(yml(file)).modules.at(0); }
+
+std::shared_ptr<const ActiveAnkleModule> makeAnkle() {
+  const SubmechanismPtr m = createSubmechanism(moduleSpec("active_ankle.yml"), "active_ankle.yml");
+  auto a = std::dynamic_pointer_cast<const ActiveAnkleModule>(m);
+  if (!a) throw std::runtime_error("the registry did not build an ActiveAnkleModule but " + m->typeName());
+  return a;
+}
+
+// The pose of FK(5°, 10°, 15°) (notes §3.8 [DERIVED]; e in mm).
+Matrix3 rotation51015() {
+  Matrix3 R;
+  R << 0.9533157237, -0.2471034868, 0.1735770655, 0.2582203757, 0.9650686929, -0.0443244350, -0.1565610693,
+      0.0870763159, 0.9838223146;
+  return R;
+}
+
+Vector3 randomCranks(std::mt19937& rng, double range) {
+  std::uniform_real_distribution<double> u(-range, range);
+  return {u(rng), u(rng), u(rng)};
+}
+
+// ---------------------------------------------------------------------------------------------
+// The book's algorithms on the book's geometry.
+
+TEST(ActiveAnkleKinematics, SphintTestVector) {
+  // Centres (0,0,100), (100,0,0), (0,100,0) mm, radii 100 mm: p± = (200/3)(1,1,1) mm and 0.
+  const std::array<Vector3, 3> m = {Vector3(0, 0, 0.1), Vector3(0.1, 0, 0), Vector3(0, 0.1, 0)};
+  Vector3 plus, minus;
+  ASSERT_EQ(sphereIntersection(m, Vector3::Constant(0.1), plus, minus), nullptr);
+  const Vector3 far = Vector3::Constant(0.2 / 3.0);
+  // Which root is "+" depends on the orientation of (m1, m2, m3); the pair is the test.
+  const bool plus_far = plus.norm() > minus.norm();
+  EXPECT_LT(((plus_far ? plus : minus) - far).norm(), 1e-15);
+  EXPECT_LT((plus_far ? minus : plus).norm(), 1e-15);
+  // Radii too small to meet; collinear centres.
+  EXPECT_NE(sphereIntersection(m, Vector3::Constant(0.05), plus, minus), nullptr);
+  const std::array<Vector3, 3> line = {Vector3(0, 0, 0), Vector3(0.1, 0, 0), Vector3(0.2, 0, 0)};
+  EXPECT_NE(sphereIntersection(line, Vector3::Constant(0.1), plus, minus), nullptr);
+}
+
+TEST(ActiveAnkleKinematics, ZeroConfiguration) {
+  // IKM*(I, 0) = 0 (candidates {0, π}; atan2(0, 0) = 0); all rods 100 mm; FK(0) = (I, 0).
+  Vector3 q = Vector3::Constant(1.0);
+  ASSERT_EQ(relaxedInverseKinematics(book(), AnklePose{}, q), nullptr);
+  EXPECT_LT(q.norm(), 1e-15);
+  ASSERT_EQ(inverseKinematics(book(), AnklePose{}, q), nullptr);
+  EXPECT_LT(q.norm(), 1e-15);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR((eePoint(book(), i, AnklePose{}) - crankPoint(book(), i, Vector3::Zero())).norm(), 0.1, 1e-17);
+  }
+  AnklePose pose;
+  pose.R = Eigen::AngleAxisd(0.1, Vector3(1, 2, 3).normalized()).toRotationMatrix();
+  pose.e = Vector3(1e-3, -2e-3, 1e-3);
+  ASSERT_EQ(forwardKinematics(book(), Vector3::Zero(), pose), nullptr);
+  EXPECT_LT((pose.R - Matrix3::Identity()).norm(), 1e-14);
+  EXPECT_LT(pose.e.norm(), 1e-15);
+}
+
+TEST(ActiveAnkleKinematics, ForwardKinematics51015AndIkm) {
+  const Vector3 q(5 * kDeg, 10 * kDeg, 15 * kDeg);
+  AnklePose pose;
+  ASSERT_EQ(forwardKinematics(book(), q, pose), nullptr);
+  EXPECT_LT(maxAbs(pose.R - rotation51015()), 1e-9);
+  EXPECT_LT(maxAbs(pose.e / kMm - Vector3(0.01288069, 0.15194949, 0.38076862)), 1e-8);
+  const Eigen::AngleAxisd aa(pose.R);
+  EXPECT_NEAR(aa.angle(), 0.31400762, 1e-8);
+  EXPECT_LT((aa.axis() - Vector3(0.21271016, 0.53442415, 0.81801297)).norm(), 1e-7);
+  EXPECT_LT(maxAbs(rodLengthErrors(book(), q, pose)), 1e-16);
+  // IKM (Alg. 5.1) of the FK pose returns the crank angles.
+  Vector3 back;
+  ASSERT_EQ(inverseKinematics(book(), pose, back), nullptr);
+  EXPECT_LT(maxAbs(back - q), 1e-12);
+  // IKM* of the exact pose too (its rods are then equal per leg).
+  ASSERT_EQ(relaxedInverseKinematics(book(), pose, back), nullptr);
+  EXPECT_LT(maxAbs(back - q), 1e-12);
+  // TFKM* of (q, R) returns e.
+  Vector3 e;
+  ASSERT_EQ(relaxedTranslativeForwardKinematics(book(), q, pose.R, AnkleMode::Normal, e), nullptr);
+  EXPECT_LT((e - pose.e).norm(), 1e-16);
+}
+
+TEST(ActiveAnkleKinematics, ForwardKinematicsFig55Posture) {
+  // q = (−25°, 0, 0): a −25° rotation about x and e ≈ (1.1544, 0.0067, 0.0067) mm (notes §3.8).
+  AnklePose pose;
+  ASSERT_EQ(forwardKinematics(book(), Vector3(-25 * kDeg, 0, 0), pose), nullptr);
+  const Eigen::AngleAxisd aa(pose.R);
+  EXPECT_NEAR(aa.angle(), 0.436332, 1e-6);
+  EXPECT_LT((aa.axis() - Vector3(-1, 5.5e-5, 1.2e-5)).norm(), 1e-5);
+  EXPECT_LT(maxAbs(pose.e / kMm - Vector3(1.15439, 0.00666, 0.00666)), 1e-5);
+}
+
+// Table 5.6: RIKM for the book's (rounded) axis u ≈ (0.2127, 0.5344, 0.8180), angle 0.3140 rad.
+Matrix3 bookRotation() {
+  return Eigen::AngleAxisd(0.3140, Vector3(0.2127, 0.5344, 0.8180).normalized()).toRotationMatrix();
+}
+
+TEST(ActiveAnkleKinematics, RikmTable56NormalMode) {
+  // The book's ε = 1e-6 "mm" is on E_rgd in mm², i.e. 1e-12 m².
+  const double eps = 1e-12;
+  RotativeIkResult r0;
+  // Iteration 0 (q = IKM*(R, 0)): the book prints q = (0.0872, 0.1745, 0.2612), E_rgd = 0.3370 mm².
+  EXPECT_NE(rotativeInverseKinematics(book(), bookRotation(), AnkleMode::Normal, eps, 0, r0), nullptr);
+  EXPECT_LT(maxAbs(r0.q - Vector3(0.0872, 0.1745, 0.2612)), 5e-5);
+  // Erratum (notes §5 item 14): E_rgd(0) is 0.3335 mm² from the book's own formulas, not 0.3370.
+  EXPECT_NEAR(r0.rigidity_error / (kMm * kMm), 0.3335, 5e-4);
+
+  RotativeIkResult r;
+  ASSERT_EQ(rotativeInverseKinematics(book(), bookRotation(), AnkleMode::Normal, eps, 50, r), nullptr);
+  EXPECT_EQ(r.updates, 2);  // the book's Table 5.6: two updates of e
+  EXPECT_LT(r.rigidity_error, eps);
+  // The book's final column q = (0.0872, 0.1748, 0.2614), e = (0.0127, 0.1515, 0.3807) mm; its q_y,
+  // q_z are 3–4e-4 rad off its own algorithm (notes §5 item 14), hence the tolerances.
+  EXPECT_LT(maxAbs(r.q - Vector3(0.0872, 0.1748, 0.2614)), 5e-4);
+  EXPECT_LT(maxAbs(r.e / kMm - Vector3(0.0127, 0.1515, 0.3807)), 5e-4);
+  // The rounded axis and angle are those of FK(5°, 10°, 15°).
+  EXPECT_LT(maxAbs(r.q - Vector3(5, 10, 15) * kDeg), 1e-4);
+}
+
+TEST(ActiveAnkleKinematics, RikmExactRotationConverges) {
+  AnklePose pose;
+  const Vector3 q(5 * kDeg, 10 * kDeg, 15 * kDeg);
+  ASSERT_EQ(forwardKinematics(book(), q, pose), nullptr);
+  RotativeIkResult r;
+  ASSERT_EQ(rotativeInverseKinematics(book(), pose.R, AnkleMode::Normal, 1e-30, 100, r), nullptr);
+  EXPECT_LT(maxAbs(r.q - q), 1e-12);
+  EXPECT_LT(maxAbs(r.e - pose.e), 1e-14);
+  std::printf("[ RIKM ] exact FK(5, 10, 15 deg) rotation: %d TFKM* updates to E_rgd < 1e-30 m^2\n", r.updates);
+}
+
+TEST(ActiveAnkleKinematics, RikmTable56UpsideDownMode) {
+  // Fig. 5.8: q = (0.4566, 0.2377, 0.4663), e = (65.6274, 65.9876, 66.7599) mm, the other TFKM* root.
+  RotativeIkResult r;
+  ASSERT_EQ(rotativeInverseKinematics(book(), bookRotation(), AnkleMode::UpsideDown, 1e-12, 50, r), nullptr);
+  EXPECT_LT(maxAbs(r.q - Vector3(0.4566, 0.2377, 0.4663)), 5e-5);
+  EXPECT_LT(maxAbs(r.e / kMm - Vector3(65.6274, 65.9876, 66.7599)), 5e-5);
+  EXPECT_EQ(r.updates, 6);  // notes §3.8: E_rgd 0.3335, 156.8, 1.601, ... 3.21e-8 mm²
+  // It is a true assembly of the mechanism: all six rods of length l.
+  AnklePose pose;
+  pose.R = bookRotation();
+  pose.e = r.e;
+  EXPECT_LT(maxAbs(rodLengthErrors(book(), r.q, pose)), 1e-6);  // √ε
+}
+
+// ---------------------------------------------------------------------------------------------
+// The module on models/spindle/active_ankle.
+
+TEST(ActiveAnkleModule, GeometryFromTheUrdf) {
+  const auto a = makeAnkle();
+  EXPECT_EQ(a->typeName(), "3-R[2-SS]");
+  EXPECT_EQ(a->n(), 21);
+  EXPECT_EQ(a->m(), 3);
+  EXPECT_EQ(a->p(), 3);
+  EXPECT_EQ(a->loops(), 5);
+  EXPECT_EQ(a->platformLink(), "platform");
+  EXPECT_EQ(a->baseLink(), "base");
+  // The URDF holds the book's layout (eqs. 5.1, 5.2) with d = r = 35 mm, l = 100 mm.
+  const ActiveAnkleGeometry& g = a->geometry();
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LT((g.centre[k] - book().centre[k]).norm(), 1e-15);
+    EXPECT_LT((g.axis[k] - book().axis[k]).norm(), 1e-15);
+  }
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_LT((g.crank_point[i] - book().crank_point[i]).norm(), 1e-15) << i;
+    EXPECT_LT((g.ee_point[i] - book().ee_point[i]).norm(), 1e-15) << i;
+    EXPECT_NEAR(g.rod_length[i], 0.1, 1e-15);
+  }
+  const ModuleState s = a->createState();
+  EXPECT_LT(maxAbs(s.q), 1e-14);
+}
+
+TEST(ActiveAnkleModule, AgreesWithNumericalSphericalCuts) {
+  const auto a = makeAnkle();
+  // The twin's default residual tolerance (1e-13 m) leaves ~3e-12 rad in q: tighten it so that the
+  // comparison measures the closed form, not the twin's stopping rule.
+  NumericalOptions tight;
+  tight.tolerance = 1e-16;
+  const NumericalModule numerical(moduleSpec("active_ankle_numerical.yml"), "active_ankle_numerical.yml", "", tight);
+  EXPECT_EQ(numerical.constraintRows(), 18);
+  ModuleState sa = a->createState(), sn = numerical.createState();
+  std::mt19937 rng(5);
+  double eq = 0.0, eG = 0.0, eg = 0.0;
+  for (int it = 0; it < 100; ++it) {
+    const Vector3 y = randomCranks(rng, 20 * kDeg);
+    const VectorX yd = test::randomVector(3, rng) * 2.0;
+    a->closure(y, yd, sa);
+    numerical.closure(y, yd, sn);
+    eq = std::max(eq, maxAbs(sa.q - sn.q));
+    eG = std::max(eG, maxAbs(sa.G - sn.G));
+    eg = std::max(eg, maxAbs(sa.g - sn.g));
+    EXPECT_LT(maxAbs(numerical.residual(sa.q)), 1e-14);
+    EXPECT_EQ(maxAbs(sa.Gu - MatrixX::Identity(3, 3)), 0.0);
+  }
+  EXPECT_LT(eq, 1e-10);
+  EXPECT_LT(eG, 1e-10);
+  EXPECT_LT(eg, 1e-10);
+  std::printf("[ ankle ] vs NUMERICAL: max |dq| = %.2e, |dG| = %.2e, |dg| = %.2e\n", eq, eG, eg);
+}
+
+TEST(ActiveAnkleModule, DerivativesMatchFiniteDifferences) {
+  const auto a = makeAnkle();
+  ModuleState s = a->createState();
+  std::mt19937 rng(9);
+  double eG = 0.0, eg = 0.0;
+  const VectorX zero = VectorX::Zero(3);
+  for (int it = 0; it < 30; ++it) {
+    const Vector3 y = randomCranks(rng, 20 * kDeg);
+    const VectorX yd = test::randomVector(3, rng);
+    a->closure(y, yd, s);
+    const MatrixX G = s.G;
+    const VectorX g = s.g;
+    ModuleState t = a->createState();
+    for (int j = 0; j < 3; ++j) {
+      const VectorX fd = test::centralDifference([&](double h) {
+        Vector3 yh = y;
+        yh[j] += h;
+        a->closure(yh, zero, t);
+        return VectorX(t.q);
+      });
+      eG = std::max(eG, maxAbs(fd - G.col(j)));
+    }
+    const VectorX fd_g = test::centralDifference([&](double h) {
+      a->closure(VectorX(y + h * yd), zero, t);
+      return VectorX(t.G * yd);
+    });
+    eg = std::max(eg, maxAbs(fd_g - g));
+  }
+  EXPECT_LT(eG, 1e-9);
+  EXPECT_LT(eg, 1e-8);
+  std::printf("[ ankle ] vs finite differences: max |dG| = %.2e, |dg| = %.2e\n", eG, eg);
+}
+
+TEST(ActiveAnkleModule, ForwardMapAndRotativeInverse) {
+  const auto a = makeAnkle();
+  ModuleState s = a->createState();
+  std::mt19937 rng(13);
+  double eu = 0.0, er = 0.0;
+  for (int it = 0; it < 50; ++it) {
+    const Vector3 u = randomCranks(rng, 20 * kDeg);
+    a->independentFromActuated(u, s);
+    eu = std::max(eu, maxAbs(s.q(a->activeIndex()) - u));
+    EXPECT_LT(maxAbs(s.y - u), 1e-15);
+    // RIKM of the platform orientation returns the crank angles and the parasitic shift.
+    AnklePose pose;
+    a->platformPose(u, pose);
+    Vector3 e;
+    const Vector3 y = a->rotativeInverse(pose.R, &e);
+    er = std::max({er, maxAbs(y - u), maxAbs(e - pose.e)});
+  }
+  EXPECT_LT(eu, 1e-12);
+  EXPECT_LT(er, 1e-10);
+  std::printf("[ ankle ] u -> y -> u: %.2e rad; RIKM(R_E(y)) - y: %.2e\n", eu, er);
+}
+
+TEST(ActiveAnkleModule, OutOfWorkspaceThrowsAndKeepsTheState) {
+  const auto a = makeAnkle();
+  ModuleState s = a->createState();
+  a->closure(Vector3(0.1, -0.05, 0.2), Vector3(0.5, 0.1, -0.2), s);
+  const VectorX y = s.y, q = s.q, g = s.g;
+  const MatrixX G = s.G;
+  const auto unchanged = [&] { return s.y == y && s.q == q && s.G == G && s.g == g; };
+  for (const Vector3& bad : {Vector3(2.5, 0, 0), Vector3(1.5, -1.5, 1.5), Vector3(std::nan(""), 0, 0)}) {
+    try {
+      a->closure(bad, Vector3::Zero(), s);
+      ADD_FAILURE() << "y = " << bad.transpose() << " should be outside the workspace";
+    } catch (const NumericalError& e) {
+      EXPECT_NE(std::string(e.what()).find("active_ankle"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(unchanged());
+  }
+  EXPECT_THROW(a->independentFromActuated(Vector3(3, 3, 3), s), NumericalError);
+  EXPECT_THROW(a->rotativeInverse(Matrix3(Eigen::AngleAxisd(2.0, Vector3::UnitX()))), NumericalError);
+  // Still usable.
+  a->closure(Vector3(-0.1, 0.1, 0.0), Vector3::Zero(), s);
+  EXPECT_LT(maxAbs(s.y - Vector3(-0.1, 0.1, 0.0)), 0.0 + 1e-16);
+}
+
+TEST(ActiveAnkleModule, RejectsTreesThatAreNotAnAnkle) {
+  const ModuleSpec good = moduleSpec("active_ankle.yml");
+  const auto expectModelError = [&](const ModuleSpec& spec, const std::string& reason) {
+    try {
+      createSubmechanism(spec, "test.yml");
+      ADD_FAILURE() << "expected ModelError containing '" << reason << "'";
+    } catch (const ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+    }
+  };
+  ModuleSpec s = good;
+  s.spanning_tree.pop_back();
+  expectModelError(s, "21 spanning-tree joints");
+  s = good;
+  s.active = {"crank_x", "crank_y", "rod1_u1"};
+  s.independent = s.active;
+  expectModelError(s, "must carry the three cranks and the platform's chain");
+  s = good;
+  s.independent = {"crank_y", "crank_x", "crank_z"};
+  expectModelError(s, "in the same order");
+  s = good;
+  s.file_path.clear();
+  expectModelError(s, "needs a file_path");
+}
+
+TEST(ActiveAnkleModule, HybridDynamicsRoundTrip) {
+  const HybridModel hm = loadHybridModel(yml("active_ankle.urdf"), yml("active_ankle.yml"));
+  ASSERT_EQ(hm.m, 3);
+  ASSERT_EQ(hm.moduleCount(), 1);
+  EXPECT_EQ(hm.modules[0]->typeName(), "3-R[2-SS]");
+  const HybridModel hn = loadHybridModel(yml("active_ankle.urdf"), yml("active_ankle_numerical.yml"));
+  HybridData d(hm), dn(hn);
+  std::mt19937 rng(3);
+  double e = 0.0, et = 0.0;
+  for (int it = 0; it < 20; ++it) {
+    const Vector3 y = randomCranks(rng, 15 * kDeg);
+    const VectorX yd = test::randomVector(3, rng), ydd = test::randomVector(3, rng);
+    inverseDynamics(hm, d, y, yd, ydd);
+    const VectorX tau_u = d.tau_u;
+    inverseDynamics(hn, dn, y, yd, ydd);
+    et = std::max(et, test::relErr(tau_u, dn.tau_u));
+    forwardDynamics(hm, d, y, yd, tau_u);
+    e = std::max(e, maxAbs(d.ydd - ydd));
+  }
+  EXPECT_LT(e, 1e-9);
+  EXPECT_LT(et, 1e-10);
+  std::printf("[ ankle ] ID -> FD: max |dydd| = %.2e; tau_u vs NUMERICAL: %.2e (relative)\n", e, et);
+}
+
+}  // namespace
