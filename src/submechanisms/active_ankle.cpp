@@ -296,13 +296,14 @@ const char* ActiveAnkleModule::solve(const Vector3& y, AnklePose& pose, Kinemati
   W << k.w_chain[0], k.w_chain[1], k.w_chain[2];
   k.W_inv = W.inverse();
 
+  const std::array<Vector3, 6> c = crankPoints(g, y);
   for (int i = 0; i < 6; ++i) {
     const int leg = i / 2;
     const Rod& rod = rods_[i];
     const Matrix3 Rc = crank_R_[leg] * rotation(crank_a_[leg], y[leg]);
     const Matrix3 Ru1 = Rc * rod.R1;
     k.ee[i] = eePoint(g, i, pose);
-    k.rho[i] = k.ee[i] - crankPoint(g, i, y);
+    k.rho[i] = k.ee[i] - c[i];
     if (!pointAlong(rod.a1, rod.R12 * rod.a2, rod.R12 * rod.f, Ru1.transpose() * k.rho[i], rod.branch, k.b[i][0],
                     k.b[i][1])) {
       return "a rod's universal joint cannot point it at its EE point";
@@ -313,7 +314,8 @@ const char* ActiveAnkleModule::solve(const Vector3& y, AnklePose& pose, Kinemati
     const Vector3& n2 = k.n2[i] = k.w2[i].cross(k.rho[i]);
     Matrix2 N;
     N << n1.dot(n1), n1.dot(n2), n1.dot(n2), n2.dot(n2);
-    if (!(N.determinant() > 1e-12 * std::pow(scale_, 4))) return "a rod's universal joint is singular";
+    const double l2 = scale_ * scale_;
+    if (!(N.determinant() > 1e-12 * l2 * l2)) return "a rod's universal joint is singular";
     k.N_inv[i] = N.inverse();
   }
   return nullptr;

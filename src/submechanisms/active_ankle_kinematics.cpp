@@ -217,51 +217,84 @@ const char* rotativeInverseKinematics(const ActiveAnkleGeometry& g, const Matrix
   }
 }
 
-void rodConstraintJacobians(const ActiveAnkleGeometry& g, const Vector3& q, const AnklePose& pose, Matrix6& Jx,
-                            Matrix63& Jq) {
+namespace {
+
+// J_x, J_q of the rod constraints with the crank points c_i(q) given (they do not change while
+// Newton's method moves the platform).
+void jacobians(const ActiveAnkleGeometry& g, const Vector3& q, const std::array<Vector3, 6>& c, const AnklePose& pose,
+               Matrix6& Jx, Matrix63& Jq) {
+  (void)q;
   Jq.setZero();
   for (int i = 0; i < 6; ++i) {
     const int k = legOf(i);
     const Vector3 Rp = pose.R * g.ee_point[i];
-    const Vector3 c = crankPoint(g, i, q);
-    const Vector3 w = pose.e + Rp - c;
+    const Vector3 w = pose.e + Rp - c[i];
     Jx.block<1, 3>(i, 0) = Rp.cross(w).transpose();
     Jx.block<1, 3>(i, 3) = w.transpose();
-    Jq(i, k) = -w.dot(g.axis[k].cross(c - g.centre[k]));
+    Jq(i, k) = -w.dot(g.axis[k].cross(c[i] - g.centre[k]));
   }
+}
+
+}  // namespace
+
+std::array<Vector3, 6> crankPoints(const ActiveAnkleGeometry& g, const Vector3& q) {
+  std::array<Vector3, 6> c;
+  for (int k = 0; k < 3; ++k) {
+    const double cq = std::cos(q[k]);
+    const double sq = std::sin(q[k]);
+    const Vector3& a = g.axis[k];
+    for (int i = 2 * k; i < 2 * k + 2; ++i) {
+      const Vector3& v = g.crank_point[i];
+      c[i] = g.centre[k] + cq * v + sq * a.cross(v) + (1.0 - cq) * a.dot(v) * a;
+    }
+  }
+  return c;
+}
+
+void rodConstraintJacobians(const ActiveAnkleGeometry& g, const Vector3& q, const AnklePose& pose, Matrix6& Jx,
+                            Matrix63& Jq) {
+  jacobians(g, q, crankPoints(g, q), pose, Jx, Jq);
 }
 
 const char* forwardKinematics(const ActiveAnkleGeometry& g, const Vector3& q, AnklePose& pose, int max_iterations) {
   if (!q.allFinite() || !pose.R.allFinite() || !pose.e.allFinite()) return "the crank angles are not finite";
   const double scale = scaleOf(g);
-  // Rod errors below 1e-15 of the rod length are rounding; the step limit keeps a poor warm start
-  // from jumping to another assembly mode.
-  const double tolerance = 1e-15 * scale * scale;
+  // Newton converges quadratically: once the rod errors are below 1e-9 of the rod length, one more
+  // step leaves only rounding (a fixed threshold near rounding could stall). The step limit keeps a
+  // poor warm start from jumping to another assembly mode.
+  const double tolerance = 1e-9 * scale * scale;
+  bool polished = false;
+  const double s3 = scale * scale * scale;
+  const double singular = 1e-12 * s3 * s3 * s3;  // det J_x scales as length⁹
   constexpr double kMaxRotationStep = 0.3;
+  const std::array<Vector3, 6> c = crankPoints(g, q);
   Matrix6 Jx;
   Matrix63 Jq;
   Vector6 phi;
   AnklePose x = pose;
   for (int it = 0; it <= max_iterations; ++it) {
     for (int i = 0; i < 6; ++i) {
-      phi[i] = 0.5 * ((eePoint(g, i, x) - crankPoint(g, i, q)).squaredNorm() - g.rod_length[i] * g.rod_length[i]);
+      phi[i] = 0.5 * ((x.e + x.R * g.ee_point[i] - c[i]).squaredNorm() - g.rod_length[i] * g.rod_length[i]);
     }
     if (!phi.allFinite()) return "the rod equations are not finite";
-    if (phi.cwiseAbs().maxCoeff() < tolerance) {
+    const bool close = phi.cwiseAbs().maxCoeff() < tolerance;
+    if (close && polished) {
       pose = x;
       return nullptr;
     }
+    polished = close;
     if (it == max_iterations) break;
-    rodConstraintJacobians(g, q, x, Jx, Jq);
+    jacobians(g, q, c, x, Jx, Jq);
     const Eigen::PartialPivLU<Matrix6> lu(Jx);
-    if (!(std::abs(lu.determinant()) > 1e-12 * std::pow(scale, 9))) {
+    if (!(std::abs(lu.determinant()) > singular)) {
       return "the rod constraint Jacobian is singular (the rods do not hold the platform)";
     }
     Vector6 step = -lu.solve(phi);
     const double turn = step.head<3>().norm();
     if (turn > kMaxRotationStep) step *= kMaxRotationStep / turn;
     if (step.tail<3>().norm() > scale) step *= scale / step.tail<3>().norm();
-    if (turn > 1e-300) x.R = Eigen::AngleAxisd(step.head<3>().norm(), step.head<3>().normalized()) * x.R;
+    const double angle = step.head<3>().norm();
+    if (angle > 0.0) x.R = Eigen::AngleAxisd(angle, step.head<3>() / angle) * x.R;
     x.e += step.tail<3>();
   }
   return "Newton's method on the rod equations did not converge (no assembly)";

@@ -49,6 +49,8 @@ const char* sphereIntersection(const std::array<Vector3, 3>& m, const Vector3& r
 
 /// CCP (Alg. 5.6): crank point c_i(q) of rod i for the crank angles q [rad] [m].
 Vector3 crankPoint(const ActiveAnkleGeometry& g, int rod, const Vector3& q);
+/// CCP (Alg. 5.6) for all six rods: the crank points c_i(q) [m].
+std::array<Vector3, 6> crankPoints(const ActiveAnkleGeometry& g, const Vector3& q);
 /// CEP (Alg. 5.5): EE point e_i of rod i at the pose [m].
 Vector3 eePoint(const ActiveAnkleGeometry& g, int rod, const AnklePose& pose);
 /// The rod-length errors ‖e_i − c_i‖ − l_i of the six rods [m] (eq. 5.3).
