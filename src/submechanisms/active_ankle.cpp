@@ -183,7 +183,8 @@ ActiveAnkleModule::ActiveAnkleModule(const ModuleSpec& spec, const std::string& 
       if (model.joint_placement[u2].p.norm() > 1e-12) {
         bad("'" + model.joint_name[u1] + "' and '" + model.joint_name[u2] + "' do not share their origin (no U)");
       }
-      Rod& rod = rods_[2 * k + s];
+      const int i = 2 * k + s;
+      Rod& rod = rods_[i];
       rod.i1 = coord(u1);
       rod.i2 = coord(u2);
       rod.R1 = model.joint_placement[u1].R;
@@ -204,9 +205,9 @@ ActiveAnkleModule::ActiveAnkleModule(const ModuleSpec& spec, const std::string& 
       if (end < 0) bad("the rod link '" + model.body_name[u2] + "' has no rod-end frame (a link on a fixed joint)");
       rod.f = model.frames[end].placement.p;
       const Vector3 end_world = data.oMi[u2].act(rod.f);
-      geometry_.crank_point[2 * k + s] = data.oMi[u1].p - geometry_.centre[k];
-      geometry_.ee_point[2 * k + s] = platform_inv.act(end_world);
-      geometry_.rod_length[2 * k + s] = rod.f.norm();
+      geometry_.crank_point[i] = data.oMi[u1].p - geometry_.centre[k];
+      geometry_.ee_point[i] = platform_inv.act(end_world);
+      geometry_.rod_length[i] = rod.f.norm();
       scale_ = std::max(scale_, rod.f.norm());
       const Vector3 w = rod.a1.cross(rod.R12 * rod.a2);
       const Vector3 l0 = rod.R12 * rod.f;
@@ -451,7 +452,9 @@ void ActiveAnkleModule::independentFromActuated(ConstVectorRef u, ModuleState& s
   if (u.size() != 3) fail("independentFromActuated needs u of size 3");
   const Vector3 u3 = u;
   if (!u3.allFinite()) fail("actuator values u are not finite");
-  closure(u3, Vector3::Zero(), s);
+  // A named vector: a Ref bound to the expression Vector3::Zero() would be a heap temporary.
+  const Vector3 zero = Vector3::Zero();
+  closure(u3, zero, s);
 }
 
 SubmechanismPtr createActiveAnkleModule(const ModuleSpec& spec, const std::string& source_file) {

@@ -50,7 +50,8 @@ const char* circleAngles(const ActiveAnkleGeometry& g, int rod, const Vector3& p
   const Vector3& n = g.axis[legOf(rod)];
   const std::array<Vector3, 3> m = {p, c.centre + (4.0 / 3.0) * c.radius * n, c.centre - (4.0 / 3.0) * c.radius * n};
   const Vector3 radius(g.rod_length[rod], (5.0 / 3.0) * c.radius, (5.0 / 3.0) * c.radius);
-  Vector3 plus, minus;
+  Vector3 plus;
+  Vector3 minus;
   if (const char* why = sphereIntersection(m, radius, plus, minus)) return why;
   const auto angle = [&](const Vector3& x) {
     const Vector3 v = x - c.centre;
@@ -138,7 +139,8 @@ double rigidityError(const ActiveAnkleGeometry& g, const Vector3& q, const Ankle
 const char* inverseKinematics(const ActiveAnkleGeometry& g, const AnklePose& pose, Vector3& q) {
   if (!pose.R.allFinite() || !pose.e.allFinite()) return "the pose is not finite";
   for (int k = 0; k < 3; ++k) {
-    std::array<double, 2> qi{}, qj{};
+    std::array<double, 2> qi{};
+    std::array<double, 2> qj{};
     if (const char* why = circleAngles(g, 2 * k, eePoint(g, 2 * k, pose), qi[0], qi[1])) return why;
     if (const char* why = circleAngles(g, 2 * k + 1, eePoint(g, 2 * k + 1, pose), qj[0], qj[1])) return why;
     // The most consistent pair: for the book's symmetric crank this is the book's most nearly
@@ -164,7 +166,9 @@ const char* relaxedInverseKinematics(const ActiveAnkleGeometry& g, const AnklePo
     // |u|² + |v|² − l² − 2[cos q (u·v − (a·u)(a·v)) + sin q u·(a × v) + (a·u)(a·v)];
     // the difference of the leg's two rods is E cos q + F sin q + G (eq. 5.11).
     const Vector3& a = g.axis[k];
-    double E = 0.0, F = 0.0, G = 0.0;
+    double E = 0.0;
+    double F = 0.0;
+    double G = 0.0;
     for (int s = 0; s < 2; ++s) {
       const int i = 2 * k + s;
       const double sign = s == 0 ? 1.0 : -1.0;
@@ -190,10 +194,12 @@ const char* relaxedTranslativeForwardKinematics(const ActiveAnkleGeometry& g, co
   std::array<Vector3, 3> centres;
   Vector3 radius;
   for (int k = 0; k < 3; ++k) {
-    centres[k] = crankPoint(g, 2 * k, q) - R * g.ee_point[2 * k];
-    radius[k] = g.rod_length[2 * k];
+    const int first = 2 * k;
+    centres[k] = crankPoint(g, first, q) - R * g.ee_point[first];
+    radius[k] = g.rod_length[first];
   }
-  Vector3 plus, minus;
+  Vector3 plus;
+  Vector3 minus;
   if (const char* why = sphereIntersection(centres, radius, plus, minus)) return why;
   const bool plus_nearer = (plus - g.reference_origin).norm() <= (minus - g.reference_origin).norm();
   e = plus_nearer == (mode == AnkleMode::Normal) ? plus : minus;

@@ -129,6 +129,13 @@ TEST(ActiveAnkleKinematics, ForwardKinematicsFig55Posture) {
   EXPECT_NEAR(aa.angle(), 0.436332, 1e-6);
   EXPECT_LT((aa.axis() - Vector3(-1, 5.5e-5, 1.2e-5)).norm(), 1e-5);
   EXPECT_LT(maxAbs(pose.e / kMm - Vector3(1.15439, 0.00666, 0.00666)), 1e-5);
+  // Errata (notes §5 items 10, 11): the crank angle is signed. Alg. 5.1's unsigned ∠(d, r) and
+  // Alg. 5.7's literal min(|q+|, |q−|) would both return +25°.
+  Vector3 q;
+  ASSERT_EQ(inverseKinematics(book(), pose, q), nullptr);
+  EXPECT_LT(maxAbs(q - Vector3(-25 * kDeg, 0, 0)), 1e-12);
+  ASSERT_EQ(relaxedInverseKinematics(book(), pose, q), nullptr);
+  EXPECT_LT(maxAbs(q - Vector3(-25 * kDeg, 0, 0)), 1e-12);
 }
 
 // Table 5.6: RIKM for the book's (rounded) axis u ≈ (0.2127, 0.5344, 0.8180), angle 0.3140 rad.
