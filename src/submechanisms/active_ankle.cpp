@@ -191,14 +191,16 @@ ActiveAnkleModule::ActiveAnkleModule(const ModuleSpec& spec, const std::string& 
       rod.a1 = model.axis[u1];
       rod.R12 = model.joint_placement[u2].R;
       rod.a2 = model.axis[u2];
-      if (rod.a1.cross(rod.R12 * rod.a2).norm() < 1e-6)
+      if (rod.a1.cross(rod.R12 * rod.a2).norm() < 1e-6) {
         bad("the U of '" + model.joint_name[u1] + "' has parallel axes");
+      }
       // The rod end: the one frame fixed to the rod link besides the link itself.
       int end = -1;
       for (int f = 0; f < static_cast<int>(model.frames.size()); ++f) {
         if (model.frames[f].body == u2 && model.frames[f].name != model.body_name[u2]) {
-          if (end >= 0)
+          if (end >= 0) {
             bad("the rod link '" + model.body_name[u2] + "' carries more than one frame (which is its end?)");
+          }
           end = f;
         }
       }

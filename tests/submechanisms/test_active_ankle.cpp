@@ -353,6 +353,10 @@ TEST(ActiveAnkleModule, HybridDynamicsRoundTrip) {
   ASSERT_EQ(hm.m, 3);
   ASSERT_EQ(hm.moduleCount(), 1);
   EXPECT_EQ(hm.modules[0]->typeName(), "3-R[2-SS]");
+  EXPECT_TRUE(hm.warnings.empty());
+  HybridOptions strict;
+  strict.strict = true;  // plausible inertias, module URDF = spanning tree
+  EXPECT_NO_THROW(loadHybridModel(yml("active_ankle.urdf"), yml("active_ankle.yml"), strict));
   const HybridModel hn = loadHybridModel(yml("active_ankle.urdf"), yml("active_ankle_numerical.yml"));
   HybridData d(hm), dn(hn);
   std::mt19937 rng(3);
