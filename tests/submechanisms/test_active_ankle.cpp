@@ -348,6 +348,15 @@ TEST(ActiveAnkleModule, RejectsTreesThatAreNotAnAnkle) {
   expectModelError(s, "needs a file_path");
 }
 
+TEST(ActiveAnkleModule, RegistryKnowsIt) {
+  for (const char* alias : {"3-R[2-SS]", "3RUS2", "3RUS2_ANKLE", "3R2SS", "ACTIVE_ANKLE"}) {
+    EXPECT_EQ(classifyModuleType(alias), ModuleKind::Analytical) << alias;
+    EXPECT_EQ(canonicalModuleType(alias), "3-R[2-SS]") << alias;
+  }
+  const std::vector<std::string> impl = implementedAnalyticalTypes();
+  EXPECT_NE(std::find(impl.begin(), impl.end(), "3-R[2-SS]"), impl.end());
+}
+
 TEST(ActiveAnkleModule, HybridDynamicsRoundTrip) {
   const HybridModel hm = loadHybridModel(yml("active_ankle.urdf"), yml("active_ankle.yml"));
   ASSERT_EQ(hm.m, 3);
