@@ -7,6 +7,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 #include <random>
 
@@ -346,6 +348,72 @@ TEST(ActiveAnkleModule, RejectsTreesThatAreNotAnAnkle) {
   s = good;
   s.file_path.clear();
   expectModelError(s, "needs a file_path");
+}
+
+// The model's URDF text.
+std::string modelUrdf() {
+  std::ifstream in(yml("active_ankle.urdf"));
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Sets the attribute that `element` (e.g. "<axis xyz=\"") opens, inside joint `joint`, to `value`.
+void setInJoint(std::string& text, const std::string& joint, const std::string& element, const std::string& value) {
+  const std::size_t j = text.find("<joint name=\"" + joint + "\"");
+  ASSERT_NE(j, std::string::npos) << joint;
+  const std::size_t a = text.find(element, j) + element.size();
+  text.replace(a, text.find('"', a) - a, value);
+}
+
+// The module on an edited copy of the model against the NUMERICAL twin on the same file:
+// max |dq|, |dG|, |dg| over 30 random states.
+double twinDifference(const std::string& text, const std::string& name) {
+  ModuleSpec spec = moduleSpec("active_ankle.yml");
+  spec.file_path = test::writeTempFile(name, text);
+  ModuleSpec twin = moduleSpec("active_ankle_numerical.yml");
+  twin.file_path = spec.file_path;
+  const SubmechanismPtr a = createSubmechanism(spec, "test.yml");
+  EXPECT_EQ(a->typeName(), "3-R[2-SS]");
+  const auto& ankle = dynamic_cast<const ActiveAnkleModule&>(*a);
+  std::printf("[ ankle ] %s: rod 1 %.6f m, e_1 = (%.6f %.6f %.6f) m\n", name.c_str(), ankle.geometry().rod_length[0],
+              ankle.geometry().ee_point[0].x(), ankle.geometry().ee_point[0].y(), ankle.geometry().ee_point[0].z());
+  NumericalOptions tight;
+  tight.tolerance = 1e-16;
+  const NumericalModule numerical(twin, "test.yml", "", tight);
+  ModuleState sa = a->createState(), sn = numerical.createState();
+  std::mt19937 rng(21);
+  double e = 0.0;
+  for (int it = 0; it < 30; ++it) {
+    const Vector3 y = randomCranks(rng, 20 * kDeg);
+    const VectorX yd = test::randomVector(3, rng);
+    a->closure(y, yd, sa);
+    numerical.closure(y, yd, sn);
+    e = std::max({e, maxAbs(sa.q - sn.q), maxAbs(sa.G - sn.G), maxAbs(sa.g - sn.g)});
+  }
+  std::printf("[ ankle ] %s at the last state: chain angles (%.6f %.6f %.6f) rad\n", name.c_str(), sa.q[6], sa.q[7],
+              sa.q[8]);
+  return e;
+}
+
+TEST(ActiveAnkleModule, PermutedChainAxesAgreeWithNumerical) {
+  // The platform's revolutes about z, x, y instead of x, y, z: the chain angles change, the
+  // mechanism does not; the module reads the axes from the URDF.
+  std::string text = modelUrdf();
+  setInJoint(text, "ee_rx", "<axis xyz=\"", "0 0 1");
+  setInJoint(text, "ee_ry", "<axis xyz=\"", "1 0 0");
+  setInJoint(text, "ee_rz", "<axis xyz=\"", "0 1 0");
+  const double e = twinDifference(text, "spindle_ankle_zxy.urdf");
+  EXPECT_LT(e, 1e-10);
+  std::printf("[ ankle ] chain z-x-y vs NUMERICAL: max |dq|, |dG|, |dg| = %.2e\n", e);
+}
+
+TEST(ActiveAnkleModule, AsymmetricRodAgreesWithNumerical) {
+  // Rod 1 one millimetre shorter (its platform point moves with it): not the book's symmetric
+  // layout; the geometry comes from the URDF, nothing assumes d = r or equal rods.
+  std::string text = modelUrdf();
+  setInJoint(text, "rod1_end_fixed", "<origin xyz=\"", "0 0 -0.099");
+  const double e = twinDifference(text, "spindle_ankle_short_rod.urdf");
+  EXPECT_LT(e, 1e-10);
+  std::printf("[ ankle ] rod 1 99 mm vs NUMERICAL: max |dq|, |dG|, |dg| = %.2e\n", e);
 }
 
 TEST(ActiveAnkleModule, RegistryKnowsIt) {
