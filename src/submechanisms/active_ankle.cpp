@@ -254,7 +254,7 @@ ModuleState ActiveAnkleModule::createState() const {
 }
 
 void ActiveAnkleModule::platformPose(const Vector3& y, AnklePose& pose) const {
-  if (const char* why = forwardKinematics(geometry_, y, pose)) {
+  if (const char* why = active_ankle::forwardKinematics(geometry_, y, pose)) {
     fail("y = " + triple(y) + " rad is outside the workspace: " + why);
   }
 }
@@ -262,7 +262,7 @@ void ActiveAnkleModule::platformPose(const Vector3& y, AnklePose& pose) const {
 Vector3 ActiveAnkleModule::rotativeInverse(const Matrix3& R, Vector3* e) const {
   RotativeIkResult r;
   const double eps = 1e-22 * scale_ * scale_;
-  if (const char* why = rotativeInverseKinematics(geometry_, R, AnkleMode::Normal, eps, 100, r)) {
+  if (const char* why = active_ankle::rotativeInverseKinematics(geometry_, R, AnkleMode::Normal, eps, 100, r)) {
     fail(std::string("the orientation is out of reach (RIKM): ") + why);
   }
   for (int k = 0; k < 3; ++k) {
@@ -278,12 +278,12 @@ Vector3 ActiveAnkleModule::rotativeInverse(const Matrix3& R, Vector3* e) const {
 
 // Pose, chain and U joints at y, and the first-order maps; nullptr or why y is out of reach.
 const char* ActiveAnkleModule::solve(const Vector3& y, AnklePose& pose, Kinematics& k) const {
-  if (const char* why = forwardKinematics(geometry_, y, pose)) return why;
+  if (const char* why = active_ankle::forwardKinematics(geometry_, y, pose)) return why;
   k.pose = pose;
   const ActiveAnkleGeometry& g = geometry_;
   Matrix6 Jx;
   Matrix63 Jq;
-  rodConstraintJacobians(g, y, pose, Jx, Jq);
+  active_ankle::rodConstraintJacobians(g, y, pose, Jx, Jq);
   k.lu.compute(Jx);
   k.X = -k.lu.solve(Jq);
 
@@ -299,13 +299,13 @@ const char* ActiveAnkleModule::solve(const Vector3& y, AnklePose& pose, Kinemati
   W << k.w_chain[0], k.w_chain[1], k.w_chain[2];
   k.W_inv = W.inverse();
 
-  const std::array<Vector3, 6> c = crankPoints(g, y);
+  const std::array<Vector3, 6> c = active_ankle::crankPoints(g, y);
   for (int i = 0; i < 6; ++i) {
     const int leg = i / 2;
     const Rod& rod = rods_[i];
     const Matrix3 Rc = crank_R_[leg] * rotation(crank_a_[leg], y[leg]);
     const Matrix3 Ru1 = Rc * rod.R1;
-    k.ee[i] = eePoint(g, i, pose);
+    k.ee[i] = active_ankle::eePoint(g, i, pose);
     k.rho[i] = k.ee[i] - c[i];
     if (!pointAlong(rod.a1, rod.R12 * rod.a2, rod.R12 * rod.f, Ru1.transpose() * k.rho[i], rod.branch, k.b[i][0],
                     k.b[i][1])) {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace spindle {
+namespace spindle::active_ankle {
 
 namespace {
 
@@ -63,21 +63,6 @@ const char* circleAngles(const ActiveAnkleGeometry& g, int rod, const Vector3& p
 }
 
 }  // namespace
-
-ActiveAnkleGeometry ActiveAnkleGeometry::book(double d, double r, double l) {
-  ActiveAnkleGeometry g;
-  const Vector3 i = Vector3::UnitX();
-  const Vector3 j = Vector3::UnitY();
-  const Vector3 k = Vector3::UnitZ();
-  g.centre = {l * k, l * i, l * j};
-  g.axis = {i, j, k};
-  // c_12(0) = r ĵ, c_34(0) = r k̂, c_56(0) = r î; c_{i,j} = b ± c.
-  g.crank_point = {r * j, -r * j, r * k, -r * k, r * i, -r * i};
-  // e_1,2 = e ± d n̂, e_3,4 = e ± d â, e_5,6 = e ± d ŝ, with (ŝ, n̂, â) the platform's (x, y, z).
-  g.ee_point = {d * j, -d * j, d * k, -d * k, d * i, -d * i};
-  g.rod_length.fill(l);
-  return g;
-}
 
 const char* sphereIntersection(const std::array<Vector3, 3>& m, const Vector3& radius, Vector3& plus, Vector3& minus) {
   using Matrix5 = Eigen::Matrix<double, 5, 5>;
@@ -304,6 +289,25 @@ const char* forwardKinematics(const ActiveAnkleGeometry& g, const Vector3& q, An
     x.e += step.tail<3>();
   }
   return "Newton's method on the rod equations did not converge (no assembly)";
+}
+
+}  // namespace spindle::active_ankle
+
+namespace spindle {
+
+ActiveAnkleGeometry ActiveAnkleGeometry::book(double d, double r, double l) {
+  ActiveAnkleGeometry g;
+  const Vector3 i = Vector3::UnitX();
+  const Vector3 j = Vector3::UnitY();
+  const Vector3 k = Vector3::UnitZ();
+  g.centre = {l * k, l * i, l * j};
+  g.axis = {i, j, k};
+  // c_12(0) = r ĵ, c_34(0) = r k̂, c_56(0) = r î; c_{i,j} = b ± c.
+  g.crank_point = {r * j, -r * j, r * k, -r * k, r * i, -r * i};
+  // e_1,2 = e ± d n̂, e_3,4 = e ± d â, e_5,6 = e ± d ŝ, with (ŝ, n̂, â) the platform's (x, y, z).
+  g.ee_point = {d * j, -d * j, d * k, -d * k, d * i, -d * i};
+  g.rod_length.fill(l);
+  return g;
 }
 
 }  // namespace spindle

@@ -24,6 +24,7 @@
 #include "test_models.hpp"
 
 using namespace spindle;
+using namespace spindle::active_ankle;  // NOLINT(google-build-using-namespace): the book's algorithms
 
 namespace {
 

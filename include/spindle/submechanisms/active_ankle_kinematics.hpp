@@ -43,6 +43,17 @@ enum class AnkleMode {
   UpsideDown,  ///< the other root (book Fig. 5.8)
 };
 
+/// Options and result of RIKM.
+struct RotativeIkResult {
+  Vector3 q = Vector3::Zero();  ///< crank angles [rad]
+  Vector3 e = Vector3::Zero();  ///< parasitic EE centre [m]
+  double rigidity_error = 0.0;  ///< E_rgd at (q, e) [m²]
+  int updates = 0;              ///< TFKM* updates of e (the book's iterations after the 0th)
+};
+
+/// The book's algorithms (the names of the book in the comments).
+namespace active_ankle {
+
 /// SPHINT (Alg. 5.4): the intersection points p± of the spheres (m_k, r_k) by Cayley–Menger
 /// determinants. Fails if the spheres do not meet (D(1234) < 0) or the centres are collinear.
 const char* sphereIntersection(const std::array<Vector3, 3>& m, const Vector3& radius, Vector3& plus, Vector3& minus);
@@ -73,14 +84,6 @@ const char* relaxedInverseKinematics(const ActiveAnkleGeometry& g, const AnklePo
 const char* relaxedTranslativeForwardKinematics(const ActiveAnkleGeometry& g, const Vector3& q, const Matrix3& R,
                                                 AnkleMode mode, Vector3& e);
 
-/// Options and result of RIKM.
-struct RotativeIkResult {
-  Vector3 q = Vector3::Zero();  ///< crank angles [rad]
-  Vector3 e = Vector3::Zero();  ///< parasitic EE centre [m]
-  double rigidity_error = 0.0;  ///< E_rgd at (q, e) [m²]
-  int updates = 0;              ///< TFKM* updates of e (the book's iterations after the 0th)
-};
-
 /// RIKM (Alg. 5.9, with the loop condition corrected to "until E_rgd < ε"): from e = 0 (the
 /// reference origin), alternate q = IKM*(R, e) and e = TFKM*(q, R). `tolerance` is ε on E_rgd
 /// [m²] (the book's 1e-6 mm² is 1e-12 m²). Fails outside the workspace or without convergence in
@@ -97,5 +100,7 @@ const char* forwardKinematics(const ActiveAnkleGeometry& g, const Vector3& q, An
 /// ω the platform's angular velocity and ė the velocity of its origin (base frame).
 void rodConstraintJacobians(const ActiveAnkleGeometry& g, const Vector3& q, const AnklePose& pose, Matrix6& Jx,
                             Eigen::Matrix<double, 6, 3>& Jq);
+
+}  // namespace active_ankle
 
 }  // namespace spindle
