@@ -300,11 +300,12 @@ const char* ActiveAnkleModule::solve(const Vector3& y, AnklePose& pose, Kinemati
   k.W_inv = W.inverse();
 
   const std::array<Vector3, 6> c = active_ankle::crankPoints(g, y);
+  std::array<Matrix3, 3> Rc;
+  for (int leg = 0; leg < 3; ++leg) Rc[leg] = crank_R_[leg] * rotation(crank_a_[leg], y[leg]);
   for (int i = 0; i < 6; ++i) {
     const int leg = i / 2;
     const Rod& rod = rods_[i];
-    const Matrix3 Rc = crank_R_[leg] * rotation(crank_a_[leg], y[leg]);
-    const Matrix3 Ru1 = Rc * rod.R1;
+    const Matrix3 Ru1 = Rc[leg] * rod.R1;
     k.ee[i] = active_ankle::eePoint(g, i, pose);
     k.rho[i] = k.ee[i] - c[i];
     if (!pointAlong(rod.a1, rod.R12 * rod.a2, rod.R12 * rod.f, Ru1.transpose() * k.rho[i], rod.branch, k.b[i][0],

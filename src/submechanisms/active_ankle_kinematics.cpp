@@ -212,9 +212,8 @@ namespace {
 
 // J_x, J_q of the rod constraints with the crank points c_i(q) given (they do not change while
 // Newton's method moves the platform).
-void jacobians(const ActiveAnkleGeometry& g, const Vector3& q, const std::array<Vector3, 6>& c, const AnklePose& pose,
-               Matrix6& Jx, Matrix63& Jq) {
-  (void)q;
+void jacobians(const ActiveAnkleGeometry& g, const std::array<Vector3, 6>& c, const AnklePose& pose, Matrix6& Jx,
+               Matrix63& Jq) {
   Jq.setZero();
   for (int i = 0; i < 6; ++i) {
     const int k = legOf(i);
@@ -244,7 +243,7 @@ std::array<Vector3, 6> crankPoints(const ActiveAnkleGeometry& g, const Vector3& 
 
 void rodConstraintJacobians(const ActiveAnkleGeometry& g, const Vector3& q, const AnklePose& pose, Matrix6& Jx,
                             Matrix63& Jq) {
-  jacobians(g, q, crankPoints(g, q), pose, Jx, Jq);
+  jacobians(g, crankPoints(g, q), pose, Jx, Jq);
 }
 
 const char* forwardKinematics(const ActiveAnkleGeometry& g, const Vector3& q, AnklePose& pose, int max_iterations) {
@@ -275,7 +274,7 @@ const char* forwardKinematics(const ActiveAnkleGeometry& g, const Vector3& q, An
     }
     polished = close;
     if (it == max_iterations) break;
-    jacobians(g, q, c, x, Jx, Jq);
+    jacobians(g, c, x, Jx, Jq);
     const Eigen::PartialPivLU<Matrix6> lu(Jx);
     if (!(std::abs(lu.determinant()) > singular)) {
       return "the rod constraint Jacobian is singular (the rods do not hold the platform)";

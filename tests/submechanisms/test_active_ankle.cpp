@@ -390,8 +390,6 @@ double twinDifference(const std::string& text, const std::string& name) {
     numerical.closure(y, yd, sn);
     e = std::max({e, maxAbs(sa.q - sn.q), maxAbs(sa.G - sn.G), maxAbs(sa.g - sn.g)});
   }
-  std::printf("[ ankle ] %s at the last state: chain angles (%.6f %.6f %.6f) rad\n", name.c_str(), sa.q[6], sa.q[7],
-              sa.q[8]);
   return e;
 }
 
