@@ -4,6 +4,7 @@
 #include <regex>
 
 #include "spindle/error.hpp"
+#include "spindle/submechanisms/active_ankle.hpp"
 #include "spindle/submechanisms/numerical.hpp"
 #include "spindle/submechanisms/rrpr.hpp"
 #include "spindle/submechanisms/rus6.hpp"
@@ -38,7 +39,7 @@ const std::vector<AnalyticalType>& analyticalTypes() {
       {"2-SU[RRPR]+1U", {"2SURRPR+1U", "2SU[RRPR]+1U", "2-SU[RRPR]+1U", "2SPU+2RSU+1U"}, createSurrpr2u1Module},
       {"6-UPS", {"6UPS", "6-UPS"}, createUps6Module},
       {"6-RUS", {"6RUS", "6-RUS"}, createRus6Module},
-      {"3-R[2-SS]", {"3RUS2", "3RUS2_ANKLE", "3-R[2-SS]", "3R2SS", "ACTIVE_ANKLE"}, nullptr},
+      {"3-R[2-SS]", {"3RUS2", "3RUS2_ANKLE", "3-R[2-SS]", "3R2SS", "ACTIVE_ANKLE"}, createActiveAnkleModule},
       {"TRANSMISSION", {"TRANSMISSION"}, createTransmissionModule},
       {"PARALLELOGRAMCHAIN", {"PARALLELOGRAMCHAIN"}, nullptr},
   };
