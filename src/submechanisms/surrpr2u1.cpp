@@ -575,6 +575,21 @@ void Surrpr2u1Module::independentFromActuated(ConstVectorRef u, ModuleState& s) 
   closeAt(y, zero, s);
 }
 
+std::vector<Vector2> Surrpr2u1Module::forwardSolutions(const Vector2& u) const {
+  const auto evaluate = [this](const Vector2& yy, Vector2& uu, Matrix2* A) { return evaluateActuators(yy, uu, A); };
+  // Coarse seeds need more steps than the warm-started forward map.
+  return detail::rootsOnTorus(
+      [&](Vector2& y) { return detail::dampedNewton2(evaluate, u, y, 60, options_.tolerance, kCollapseTolerance); },
+      options_.seed_grid);
+}
+
+std::vector<VectorX> Surrpr2u1Module::assemblyModes(ConstVectorRef u) const {
+  if (u.size() != 2 || !u.allFinite()) fail("assemblyModes needs 2 finite actuator values");
+  std::vector<VectorX> out;
+  for (const Vector2& y : forwardSolutions(u)) out.emplace_back(y);
+  return out;
+}
+
 ModuleSpec surrpr2u1NumericalSpec(const ModuleSpec& spec, const std::string& source_file) {
   const Model model = loadUrdf(spec.file_path);
   Data data(model);

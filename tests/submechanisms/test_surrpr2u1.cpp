@@ -475,6 +475,12 @@ TEST(BookWrist, InverseKinematicsAndJacobianOfTheRh5Mode) {
   w->independentFromActuated(Vector2::Zero(), s);
   EXPECT_NEAR(s.y[0], -1.7723, 5e-5);
   EXPECT_NEAR(s.y[1], 0.0, 1e-9);
+  // And these two are all the assembly modes there (§2.5.8: the other branch choices have none).
+  const std::vector<VectorX> modes = w->assemblyModes(Vector2::Zero());
+  ASSERT_EQ(modes.size(), 2u);
+  EXPECT_LT(maxAbs(modes[0]), 1e-12);
+  EXPECT_NEAR(modes[1][0], -1.7723, 5e-5);
+  EXPECT_NEAR(modes[1][1], 0.0, 1e-9);
 }
 
 TEST(BookWrist, AgreesWithItsNumericalSpec) {

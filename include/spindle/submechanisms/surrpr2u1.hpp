@@ -17,6 +17,7 @@ namespace spindle {
 struct Surrpr2u1Options {
   double tolerance = 1e-13;  ///< on ‖u − IK(y)‖∞ [m]
   int max_iterations = 30;   ///< Newton steps of independentFromActuated
+  int seed_grid = 48;        ///< forwardSolutions: seeds per angle over (−π, π]²
 };
 
 /// A central universal joint carries the platform (U₁ hangs from the module's base link, U₂ from
@@ -110,6 +111,12 @@ class Surrpr2u1Module final : public Submechanism {
   Eigen::Vector2d rodLengths(const Eigen::Vector2d& y) const;
   /// A = ∂u/∂y [m/rad] at y [rad] (the inverse of the book's Jacobian J, ẏ = J u̇).
   Eigen::Matrix2d actuatorJacobian(const Eigen::Vector2d& y) const;
+  /// All real solutions y ∈ (−π, π]² [rad] of IK(y) = u [m] on the module's assembly branch (the
+  /// coupler-end and crank branches of its URDF at q = 0): Newton from a seed grid, duplicates
+  /// merged, sorted by distance from y = 0. Empty if there is none.
+  std::vector<Eigen::Vector2d> forwardSolutions(const Eigen::Vector2d& u) const;
+  /// forwardSolutions as the interface's assembly modes.
+  std::vector<VectorX> assemblyModes(ConstVectorRef u) const override;
 
   /// Side i (0 or 1: the side of spec.active[i]).
   const Side& side(int i) const { return sides_[i]; }
