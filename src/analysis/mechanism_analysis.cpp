@@ -17,7 +17,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kBisectionTolerance = 1e-12;
 
 // A limit of 0 means "not given" in URDF (DFKI's files write 0 for passive joints).
-double givenOrInfinite(double v) { return (v > 0.0 && std::isfinite(v)) ? v : kInf; }
+double givenOrInfinite(double v) {
+  if (v > 0.0 && std::isfinite(v)) return v;
+  return kInf;
+}
 
 // Bisection on [a, b] for the boundary between inside(a) and !inside(b).
 template <typename Inside>
@@ -67,8 +70,9 @@ VectorX MechanismAnalysis::unitDirection(ConstVectorRef direction) const {
                          " entries, the module has m = " + std::to_string(module_->m()));
   }
   const double n = direction.norm();
-  if (!(n > 0.0) || !std::isfinite(n))
+  if (!(n > 0.0) || !std::isfinite(n)) {
     throw ModelError(module_->spec().file_path, who, "direction is zero or not finite");
+  }
   return direction / n;
 }
 
@@ -101,8 +105,9 @@ Transmission MechanismAnalysis::transmission(ConstVectorRef y) const {
   t.inverse_condition = sv.size() > 0 && sv[0] > 0.0 ? sv[sv.size() - 1] / sv[0] : 0.0;
   const bool square = t.A.rows() == t.A.cols();
   if (square) t.determinant = t.A.determinant();
-  if (t.inverse_condition > 1e-14)
+  if (t.inverse_condition > 1e-14) {
     t.J = square ? MatrixX(t.A.inverse()) : MatrixX(svd.solve(MatrixX::Identity(t.A.rows(), t.A.rows())));
+  }
   return t;
 }
 
@@ -149,7 +154,8 @@ std::vector<double> MechanismAnalysis::singularitiesAlong(ConstVectorRef y0, Con
   }
   std::vector<double> out;
   samples = std::max(samples, 2);
-  double t_prev = t0, d_prev = determinantAt(y0, e, t0);
+  double t_prev = t0;
+  double d_prev = determinantAt(y0, e, t0);
   for (int k = 1; k <= samples; ++k) {
     const double t = t0 + (t1 - t0) * k / samples;
     const double d = determinantAt(y0, e, t);
@@ -177,11 +183,12 @@ double MechanismAnalysis::distanceToSingularity(ConstVectorRef y0, double reach,
     }
   } else {
     for (int i = 0; i < m; ++i) {
-      for (const double sign : {1.0, -1.0}) dirs.push_back(sign * VectorX::Unit(m, i));
+      for (const double sign : {1.0, -1.0}) dirs.emplace_back(sign * VectorX::Unit(m, i));
       for (int j = i + 1; j < m; ++j) {
         for (const double a : {1.0, -1.0}) {
-          for (const double b : {1.0, -1.0})
-            dirs.push_back((a * VectorX::Unit(m, i) + b * VectorX::Unit(m, j)).normalized());
+          for (const double b : {1.0, -1.0}) {
+            dirs.emplace_back((a * VectorX::Unit(m, i) + b * VectorX::Unit(m, j)).normalized());
+          }
         }
       }
     }

@@ -51,9 +51,11 @@ inline std::string moduleLabel(const ModuleSpec& spec) { return "module '" + spe
 inline Matrix3 rotation(const Vector3& axis, double angle) {
   // Rodrigues with the inline sin/cos: the closed-form modules evaluate several per closure, and
   // glibc's sincos is most of Eigen's AngleAxis there.
-  double s = 0.0, c = 1.0;
+  double s = 0.0;
+  double c = 1.0;
   sinCos(angle, s, c);
-  const Vector3 sa = s * axis, ca = (1.0 - c) * axis;
+  const Vector3 sa = s * axis;
+  const Vector3 ca = (1.0 - c) * axis;
   Matrix3 R;
   R << ca.x() * axis.x() + c, ca.x() * axis.y() - sa.z(), ca.x() * axis.z() + sa.y(),  //
       ca.x() * axis.y() + sa.z(), ca.y() * axis.y() + c, ca.y() * axis.z() - sa.x(),   //

@@ -91,7 +91,8 @@ const char* Spu2u1Module::solveLeg(const Leg& leg, const Pose& P, LegState& l) c
   l.w2 = R_b1 * a2;
   l.w3 = R_b1 * rotation(a2, l.b2) * leg.R12 * leg.a;
   // J⁻¹ by cofactors: its rows are the cross products of J's columns over det J.
-  const Vector3 c1 = l.w1.cross(rod), c2 = l.w2.cross(rod);
+  const Vector3 c1 = l.w1.cross(rod);
+  const Vector3 c2 = l.w2.cross(rod);
   const Vector3 c23 = c2.cross(l.w3);
   const double det = c1.dot(c23);
   if (!(std::abs(det) > kCollapseTolerance * rod.squaredNorm())) {
