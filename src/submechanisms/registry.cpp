@@ -9,6 +9,7 @@
 #include "spindle/submechanisms/rrpr.hpp"
 #include "spindle/submechanisms/rus6.hpp"
 #include "spindle/submechanisms/serial.hpp"
+#include "spindle/submechanisms/slider_crank.hpp"
 #include "spindle/submechanisms/sprr2u1.hpp"
 #include "spindle/submechanisms/spu2u1.hpp"
 #include "spindle/submechanisms/surrpr2u1.hpp"
@@ -40,6 +41,10 @@ const std::vector<AnalyticalType>& analyticalTypes() {
       {"6-UPS", {"6UPS", "6-UPS"}, createUps6Module},
       {"6-RUS", {"6RUS", "6-RUS"}, createRus6Module},
       {"3-R[2-SS]", {"3RUS2", "3RUS2_ANKLE", "3-R[2-SS]", "3R2SS", "ACTIVE_ANKLE"}, createActiveAnkleModule},
+      // Book §7.1.5: crank, rod with an SU or SS pair, slider (the SS rod's spin is held at 0).
+      {"3D-SLIDER-CRANK",
+       {"3D-SLIDER-CRANK", "1-RSUP", "1-RSSP", "RSUP", "RSSP", "SLIDER_CRANK_3D"},
+       createSliderCrankModule},
       {"TRANSMISSION", {"TRANSMISSION"}, createTransmissionModule},
       {"PARALLELOGRAMCHAIN", {"PARALLELOGRAMCHAIN"}, nullptr},
   };
