@@ -142,7 +142,10 @@ SliderCrankModule::SliderCrankModule(const ModuleSpec& spec, const std::string& 
   }
   // Roots q = w·e ± √Δ with w·e = −we at q = 0: the reference root 0 needs σ = sign(we).
   branch_ = we > 0.0 ? 1.0 : -1.0;
-  double b1 = 0.0, b2 = 0.0, c1 = 0.0, c2 = 0.0;
+  double b1 = 0.0;
+  double b2 = 0.0;
+  double c1 = 0.0;
+  double c2 = 0.0;
   if (!detail::pointAlong(a1_, a2_, rod, rod, 1.0, b1, b2) || !detail::pointAlong(a1_, a2_, rod, rod, -1.0, c1, c2)) {
     fail("the pin joints cannot point the rod at its own reference direction");
   }
@@ -154,7 +157,8 @@ SliderCrankModule::SliderCrankModule(const ModuleSpec& spec, const std::string& 
   }
   for (int k = 0; k < kTurnSamples && full_turn_; ++k) {
     Vector3 pin;
-    double d = 0.0, delta = 0.0;
+    double d = 0.0;
+    double delta = 0.0;
     full_turn_ = sliderAt(2.0 * std::numbers::pi * k / kTurnSamples, pin, d, delta);
   }
   if (!full_turn_) {
@@ -198,7 +202,8 @@ void SliderCrankModule::closeAt(double phi, double phi_dot, ModuleState& s) cons
     throwOutside("crank angle y = " + str(phi) + " rad (velocity " + str(phi_dot) + ") is not finite");
   }
   Vector3 pin;
-  double d = 0.0, delta = 0.0;
+  double d = 0.0;
+  double delta = 0.0;
   if (!sliderAt(phi, pin, d, delta)) {
     if (delta < 0.0) {
       throwOutside("crank angle y = " + str(phi) + " rad is outside the workspace: the rod (" + str(rod_length_) +
@@ -221,7 +226,8 @@ void SliderCrankModule::closeAt(double phi, double phi_dot, ModuleState& s) cons
   const Vector3 rho2 = d2 * slider_axis_ - p_ddot;
 
   // Pin angles: Rot(a₁, b₁) Rot(a₂, b₂) ρ₀ = R_cᵀ ρ.
-  double b1 = 0.0, b2 = 0.0;
+  double b1 = 0.0;
+  double b2 = 0.0;
   if (!detail::pointAlong(a1_, a2_, ball0_ - pin0_, Rc.transpose() * rho, pin_branch_, b1, b2)) {
     throwOutside("crank angle y = " + str(phi) + " rad: the rod's pin joints cannot point the rod at the slider");
   }
@@ -268,7 +274,8 @@ void SliderCrankModule::independentFromActuated(ConstVectorRef u, ModuleState& s
 
 std::vector<VectorX> SliderCrankModule::assemblyModes(ConstVectorRef u) const {
   Vector3 pin;
-  double d = 0.0, delta = 0.0;
+  double d = 0.0;
+  double delta = 0.0;
   if (!std::isfinite(u[0]) || !sliderAt(u[0], pin, d, delta)) return {};
   return {VectorX::Constant(1, u[0])};
 }
