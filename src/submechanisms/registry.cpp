@@ -6,6 +6,7 @@
 #include "spindle/error.hpp"
 #include "spindle/submechanisms/active_ankle.hpp"
 #include "spindle/submechanisms/numerical.hpp"
+#include "spindle/submechanisms/parallelogram_chain.hpp"
 #include "spindle/submechanisms/rrpr.hpp"
 #include "spindle/submechanisms/rus6.hpp"
 #include "spindle/submechanisms/serial.hpp"
@@ -41,7 +42,7 @@ const std::vector<AnalyticalType>& analyticalTypes() {
       {"6-RUS", {"6RUS", "6-RUS"}, createRus6Module},
       {"3-R[2-SS]", {"3RUS2", "3RUS2_ANKLE", "3-R[2-SS]", "3R2SS", "ACTIVE_ANKLE"}, createActiveAnkleModule},
       {"TRANSMISSION", {"TRANSMISSION"}, createTransmissionModule},
-      {"PARALLELOGRAMCHAIN", {"PARALLELOGRAMCHAIN"}, nullptr},
+      {"PARALLELOGRAMCHAIN", {"PARALLELOGRAMCHAIN"}, createParallelogramChainModule},
   };
   return types;
 }
