@@ -53,14 +53,108 @@ int crankOf(const ModuleSpec& spec, const std::string& source) {
   return indexOf(spec.spanning_tree, spec.independent[0]);
 }
 
-// The module URDF at q = 0, in the plane normal to the crank axis.
+using Loop = ParallelogramChainModule::Loop;
+
+// The module URDF at q = 0, in the plane normal to the crank axis, and the search for its loops.
 struct Layout {
+  const ModuleSpec& spec;
   const Model& model;
-  std::vector<SE3> body;  // body poses at q = 0 in the root frame
-  Vector3 n, e1, e2;      // plane normal (crank axis) and in-plane basis
+  std::string who;
+  std::vector<SE3> body;     // body poses at q = 0 in the root frame
+  std::vector<int> body_of;  // module coordinate → body of its joint
+  std::vector<double> sign;  // module coordinate → ±1, its axis along or against n
+  Vector3 n, e1, e2;         // plane normal (crank axis) and in-plane basis
+  std::string near_miss;     // the last candidate loop whose cut links did not meet, for messages
+
+  Layout(const ModuleSpec& s, const Model& m, int crank) : spec(s), model(m), who(moduleLabel(s)) {
+    const int nj = static_cast<int>(spec.spanning_tree.size());
+    for (int i = 0; i < nj; ++i) {
+      body_of.push_back(model.jointIndex(spec.spanning_tree[i]));
+      if (model.joint_type[body_of[i]] != JointType::Revolute) {
+        fail("joint '" + spec.spanning_tree[i] + "' is not revolute; a PARALLELOGRAMCHAIN has only revolute joints");
+      }
+    }
+    body.resize(model.parent.size());
+    for (std::size_t b = 1; b < model.parent.size(); ++b) body[b] = body[model.parent[b]] * model.joint_placement[b];
+    n = jointAxis(body_of[crank]).normalized();
+    e1 = n.unitOrthogonal();
+    e2 = n.cross(e1);
+    for (int i = 0; i < nj; ++i) {
+      const Vector3 a = jointAxis(body_of[i]).normalized();
+      const double tilt = std::asin(std::min(1.0, a.cross(n).norm()));
+      if (tilt > kAxisTolerance) {
+        fail("the axis of joint '" + spec.spanning_tree[i] + "' is not parallel to the crank axis of '" +
+             spec.independent[0] + "' (" + str(tilt) + " rad apart); a PARALLELOGRAMCHAIN is planar");
+      }
+      sign.push_back(a.dot(n) > 0.0 ? 1.0 : -1.0);
+    }
+  }
+
+  [[noreturn]] void fail(const std::string& reason) const { throw ModelError(spec.file_path, who, reason); }
   Vector2 project(const Vector3& p) const { return {e1.dot(p), e2.dot(p)}; }
-  Vector2 jointPoint(int j) const { return project(body[model.parent[j]].act(model.joint_placement[j].p)); }
-  Vector3 jointAxis(int j) const { return body[j].R * model.axis[j]; }
+  Vector2 jointPoint(int b) const { return project(body[model.parent[b]].act(model.joint_placement[b].p)); }
+  Vector3 jointAxis(int b) const { return body[b].R * model.axis[b]; }
+  int parentOf(int i) const { return model.parent[body_of[i]]; }
+
+  // A frame of body `coupler` and one of body `rocker` that meet in the plane at q = 0: the cut.
+  bool meetPoint(int coupler, int rocker, double scale, Vector2& cut) const {
+    for (const Frame& fc : model.frames) {
+      if (fc.body != coupler) continue;
+      const Vector2 pc = project(body[coupler].act(fc.placement.p));
+      for (const Frame& fr : model.frames) {
+        if (fr.body == rocker && (project(body[rocker].act(fr.placement.p)) - pc).norm() <= kMeetTolerance * scale) {
+          cut = pc;
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // The four-bar on input `in` closed by coupler joint `a` and rocker joint `d`, if their links meet.
+  bool tryLoop(int in, int a, int d, Loop& lp) {
+    const std::vector<std::string>& names = spec.spanning_tree;
+    lp.input = in;
+    lp.coupler = a;
+    lp.rocker = d;
+    lp.s_input = sign[in];
+    lp.s_coupler = sign[a];
+    lp.s_rocker = sign[d];
+    lp.o_input = jointPoint(body_of[in]);
+    lp.o_rocker = jointPoint(body_of[d]);
+    const Vector2 a0 = jointPoint(body_of[a]);
+    lp.length_scale = std::max({(a0 - lp.o_input).norm(), (lp.o_rocker - lp.o_input).norm(), 1e-3});
+    Vector2 cut;
+    if (!meetPoint(body_of[a], body_of[d], lp.length_scale, cut)) {
+      near_miss = "joints '" + names[a] + "' and '" + names[d] + "' could close a four-bar on '" + names[in] +
+                  "', but no frame of link '" + model.body_name[body_of[a]] + "' meets a frame of link '" +
+                  model.body_name[body_of[d]] + "' in the plane at q = 0 (the cut)";
+      return false;
+    }
+    lp.r_crank = a0 - lp.o_input;
+    lp.r_coupler = cut - a0;
+    lp.r_rocker = cut - lp.o_rocker;
+    const double side = cross2(lp.o_rocker - a0, lp.r_coupler);
+    if (std::abs(side) <= kMeetTolerance * lp.length_scale * lp.length_scale) {
+      fail("the four-bar closed by '" + names[a] + "' and '" + names[d] +
+           "' is singular at q = 0 (coupler and rocker aligned): its branch is undefined");
+    }
+    lp.branch = side > 0.0 ? 1.0 : -1.0;
+    return true;
+  }
+
+  // The next loop driven by input joint `in`: a coupler joint on its child link and a rocker joint
+  // on its parent link, neither in a loop yet.
+  bool nextLoop(int in, const std::vector<bool>& known, Loop& lp) {
+    const int nj = static_cast<int>(known.size());
+    for (int a = 0; a < nj; ++a) {
+      if (known[a] || parentOf(a) != body_of[in]) continue;
+      for (int d = 0; d < nj; ++d) {
+        if (!known[d] && d != a && parentOf(d) == parentOf(in) && tryLoop(in, a, d, lp)) return true;
+      }
+    }
+    return false;
+  }
 };
 
 }  // namespace
@@ -69,112 +163,33 @@ ParallelogramChainModule::ParallelogramChainModule(const ModuleSpec& spec, const
     : Submechanism(spec, static_cast<int>(spec.spanning_tree.size()), static_cast<int>(spec.spanning_tree.size()), 1, 1,
                    static_cast<int>(spec.spanning_tree.size() / 2), {crankOf(spec, source_file)}),
       source_(source_file) {
-  const std::string who = moduleLabel(spec);
-  const std::string& file = spec.file_path;
-  if (file.empty()) throw ModelError(source_file, who, "a PARALLELOGRAMCHAIN module needs a file_path to its URDF");
+  if (spec.file_path.empty()) {
+    throw ModelError(source_file, moduleLabel(spec), "a PARALLELOGRAMCHAIN module needs a file_path to its URDF");
+  }
   i_crank_ = crankOf(spec, source_file);
-  const Model model = loadUrdf(file);
-  const auto fail = [&](const std::string& reason) { throw ModelError(file, who, reason); };
+  const Model model = loadUrdf(spec.file_path);
+  Layout layout(spec, model, i_crank_);
 
+  // Breadth first from the crank: every solved joint may drive further loops.
   const int nj = static_cast<int>(spec.spanning_tree.size());
-  std::vector<int> body_of(nj);
-  for (int i = 0; i < nj; ++i) {
-    body_of[i] = model.jointIndex(spec.spanning_tree[i]);
-    if (model.joint_type[body_of[i]] != JointType::Revolute) {
-      fail("joint '" + spec.spanning_tree[i] + "' is not revolute; a PARALLELOGRAMCHAIN has only revolute joints");
-    }
-  }
-  Layout L{model, std::vector<SE3>(model.parent.size()), {}, {}, {}};
-  for (std::size_t b = 1; b < model.parent.size(); ++b) {
-    L.body[b] = L.body[model.parent[b]] * model.joint_placement[b];
-  }
-  L.n = L.jointAxis(body_of[i_crank_]).normalized();
-  L.e1 = L.n.unitOrthogonal();
-  L.e2 = L.n.cross(L.e1);
-  std::vector<double> sign(nj);
-  for (int i = 0; i < nj; ++i) {
-    const Vector3 a = L.jointAxis(body_of[i]).normalized();
-    const double tilt = std::asin(std::min(1.0, a.cross(L.n).norm()));
-    if (tilt > kAxisTolerance) {
-      fail("the axis of joint '" + spec.spanning_tree[i] + "' is not parallel to the crank axis of '" +
-           spec.independent[0] + "' (" + str(tilt) + " rad apart); a PARALLELOGRAMCHAIN is planar");
-    }
-    sign[i] = a.dot(L.n) > 0.0 ? 1.0 : -1.0;
-  }
-
-  // A frame of body `coupler` and one of body `rocker` that meet in the plane at q = 0: the cut.
-  const auto meetPoint = [&](int coupler, int rocker, double scale, Vector2& cut) {
-    for (const Frame& fc : model.frames) {
-      if (fc.body != coupler) continue;
-      const Vector2 pc = L.project(L.body[coupler].act(fc.placement.p));
-      for (const Frame& fr : model.frames) {
-        if (fr.body != rocker) continue;
-        if ((L.project(L.body[rocker].act(fr.placement.p)) - pc).norm() <= kMeetTolerance * scale) {
-          cut = pc;
-          return true;
-        }
-      }
-    }
-    return false;
-  };
-
   std::vector<bool> known(nj, false);
   known[i_crank_] = true;
   std::vector<int> inputs{i_crank_};
-  std::string near_miss;
   for (std::size_t k = 0; k < inputs.size(); ++k) {
-    const int in = inputs[k];
-    const int ground = model.parent[body_of[in]];
-    const int crank = body_of[in];
-    bool found = true;
-    while (found) {
-      found = false;
-      for (int a = 0; a < nj && !found; ++a) {
-        if (known[a] || model.parent[body_of[a]] != crank) continue;
-        for (int d = 0; d < nj && !found; ++d) {
-          if (known[d] || d == a || model.parent[body_of[d]] != ground) continue;
-          Loop lp;
-          lp.input = in;
-          lp.coupler = a;
-          lp.rocker = d;
-          lp.s_input = sign[in];
-          lp.s_coupler = sign[a];
-          lp.s_rocker = sign[d];
-          lp.o_input = L.jointPoint(body_of[in]);
-          lp.o_rocker = L.jointPoint(body_of[d]);
-          const Vector2 a0 = L.jointPoint(body_of[a]);
-          lp.length_scale = std::max({(a0 - lp.o_input).norm(), (lp.o_rocker - lp.o_input).norm(), 1e-3});
-          Vector2 cut;
-          if (!meetPoint(body_of[a], body_of[d], lp.length_scale, cut)) {
-            near_miss = "joints '" + spec.spanning_tree[a] + "' and '" + spec.spanning_tree[d] +
-                        "' could close a four-bar on '" + spec.spanning_tree[in] + "', but no frame of link '" +
-                        model.body_name[body_of[a]] + "' meets a frame of link '" + model.body_name[body_of[d]] +
-                        "' in the plane at q = 0 (the cut)";
-            continue;
-          }
-          lp.r_crank = a0 - lp.o_input;
-          lp.r_coupler = cut - a0;
-          lp.r_rocker = cut - lp.o_rocker;
-          const double side = cross2(lp.o_rocker - a0, lp.r_coupler);
-          if (std::abs(side) <= kMeetTolerance * lp.length_scale * lp.length_scale) {
-            fail("the four-bar closed by '" + spec.spanning_tree[a] + "' and '" + spec.spanning_tree[d] +
-                 "' is singular at q = 0 (coupler and rocker aligned): its branch is undefined");
-          }
-          lp.branch = side > 0.0 ? 1.0 : -1.0;
-          loops_.push_back(lp);
-          known[a] = known[d] = true;
-          inputs.push_back(a);
-          inputs.push_back(d);
-          found = true;
-        }
-      }
+    Loop lp;
+    while (layout.nextLoop(inputs[k], known, lp)) {
+      loops_.push_back(lp);
+      known[lp.coupler] = known[lp.rocker] = true;
+      inputs.push_back(lp.coupler);
+      inputs.push_back(lp.rocker);
     }
   }
   for (int i = 0; i < nj; ++i) {
     if (!known[i]) {
-      fail("joint '" + spec.spanning_tree[i] +
-           "' is in no four-bar loop: the spanning tree is not a chain of four-bars (see parallelogram_chain.hpp)" +
-           (near_miss.empty() ? std::string() : "; " + near_miss));
+      layout.fail(
+          "joint '" + spec.spanning_tree[i] +
+          "' is in no four-bar loop: the spanning tree is not a chain of four-bars (see parallelogram_chain.hpp)" +
+          (layout.near_miss.empty() ? std::string() : "; " + layout.near_miss));
     }
   }
 }

@@ -162,11 +162,14 @@ TEST(HybridErrors, RrprInCapitalsIsTheLambda) {
   EXPECT_EQ(hm.modules[1]->typeName(), "1-RRPR");
 }
 
-TEST(HybridErrors, KnownTypeNotImplemented) {
+// With PARALLELOGRAMCHAIN implemented, no row of the registry is "not implemented" any more, so the
+// registry's not-implemented branch has no file to test it with; the check is gone. The file now
+// names a known type whose mechanism is not the module's (a lambda is not a chain of four-bars):
+// the type's own loader rejects it, naming the file, the module and the joint.
+TEST(HybridErrors, KnownTypeOnAMechanismItDoesNotDescribe) {
   const ModelError e = loadError<ModelError>("broken_not_implemented.yml");
-  EXPECT_TRUE(names(e, "broken_not_implemented.yml", "module 'lambda'", "'PARALLELOGRAMCHAIN'"));
-  EXPECT_TRUE(contains(e.reason(), "not implemented")) << e.what();
-  EXPECT_TRUE(contains(e.reason(), "NUMERICAL")) << e.what();  // and what to do instead
+  EXPECT_TRUE(names(e, "broken_not_implemented.yml", "module 'lambda'", "'piston'")) << e.what();
+  EXPECT_TRUE(contains(e.reason(), "crank")) << e.what();
 }
 
 TEST(HybridErrors, CutBodiesThatAreNotLinks) {

@@ -1,5 +1,7 @@
 # Broken on purpose (tests/hybrid/test_hybrid_errors.cpp), against lambda_on_yaw.urdf:
-# A known type that spindle does not implement analytically (PARALLELOGRAMCHAIN).
+# A known type (PARALLELOGRAMCHAIN) on a mechanism it does not describe: its active joint is not
+# the independent crank. (Until PARALLELOGRAMCHAIN was implemented this file tested the
+# "not implemented" error; no unimplemented type is left.)
 submechanisms:
 - name: yaw_joint
   type: R
