@@ -6,6 +6,7 @@
 #include "spindle/error.hpp"
 #include "spindle/submechanisms/active_ankle.hpp"
 #include "spindle/submechanisms/numerical.hpp"
+#include "spindle/submechanisms/parallelogram_chain.hpp"
 #include "spindle/submechanisms/rrpr.hpp"
 #include "spindle/submechanisms/rus6.hpp"
 #include "spindle/submechanisms/serial.hpp"
@@ -46,7 +47,7 @@ const std::vector<AnalyticalType>& analyticalTypes() {
        {"3D-SLIDER-CRANK", "1-RSUP", "1-RSSP", "RSUP", "RSSP", "SLIDER_CRANK_3D"},
        createSliderCrankModule},
       {"TRANSMISSION", {"TRANSMISSION"}, createTransmissionModule},
-      {"PARALLELOGRAMCHAIN", {"PARALLELOGRAMCHAIN"}, nullptr},
+      {"PARALLELOGRAMCHAIN", {"PARALLELOGRAMCHAIN"}, createParallelogramChainModule},
   };
   return types;
 }
