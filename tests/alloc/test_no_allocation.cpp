@@ -382,4 +382,44 @@ TEST(NoAllocation, ConstraintEmbedding) {
   }
 }
 
+// Every analytical module type of the library, each on the smallest bundled model that has it: the
+// closure (γ, G, g), its inverse and forward maps and the dynamics built on them allocate nothing.
+TEST(NoAllocation, EveryModuleType) {
+  const std::vector<std::pair<std::string, std::string>> files{
+      {"book/ankle_2sprr1u_table_4_1.urdf", "book/ankle_2sprr1u_table_4_1.yml"},
+      {"book/torso_2spu1u_table_4_4.urdf", "book/torso_2spu1u_table_4_4.yml"},
+      {"book/ankle_2spu1u_table_4_6.urdf", "book/ankle_2spu1u_table_4_6.yml"},
+      {"stewart/stewart_6ups.urdf", "stewart/stewart_6ups.yml"},
+      {"stewart_rus/stewart_6rus.urdf", "stewart_rus/stewart_6rus.yml"},
+      {"active_ankle/active_ankle.urdf", "active_ankle/active_ankle.yml"},
+      {"slider_crank/slider_crank_su.urdf", "slider_crank/slider_crank_su.yml"},
+      {"slider_crank/slider_crank_ss.urdf", "slider_crank/slider_crank_ss.yml"},
+      {"parallelogram/double_parallelogram.urdf", "parallelogram/double_parallelogram.yml"},
+  };
+  std::vector<std::pair<std::string, HybridModel>> models;
+  for (const auto& [urdf, yml] : files) {
+    models.emplace_back(yml, loadHybridModel(test::modelPath("spindle/" + urdf), test::modelPath("spindle/" + yml)));
+  }
+  // RH5v2: the 2-SU[RRPR]+1U wrists and the TRANSMISSION modules.
+  models.emplace_back("rh5v2_hybrid",
+                      loadHybridModel(test::modelPath("arc-opt-wbc/models/rh5v2/urdf/rh5v2_hybrid.urdf"),
+                                      test::modelPath("arc-opt-wbc/models/rh5v2/hyrodyn/rh5v2_hybrid.yml")));
+  for (const auto& [name, hm] : models) {
+    HybridData hd(hm);
+    std::mt19937 rng(10);
+    const VectorX y = test::randomY(hm, rng, 0.2);
+    const VectorX yd = test::randomVector(hm.m, rng);
+    const VectorX ydd = test::randomVector(hm.m, rng);
+    const VectorX tau_u = test::randomVector(hm.p, rng);
+    systemState(hm, hd, y, yd, ydd);
+    const VectorX u = hd.u;
+    const VectorX ud = hd.ud;
+    const VectorX udd = hd.udd;
+    expectNoAllocation(name, "systemState", [&] { systemState(hm, hd, y, yd, ydd); });
+    expectNoAllocation(name, "forwardSystemState", [&] { forwardSystemState(hm, hd, u, ud, udd); });
+    expectNoAllocation(name, "inverseDynamics", [&] { inverseDynamics(hm, hd, y, yd, ydd); });
+    expectNoAllocation(name, "forwardDynamics", [&] { forwardDynamics(hm, hd, y, yd, tau_u); });
+  }
+}
+
 }  // namespace
