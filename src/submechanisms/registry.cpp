@@ -8,6 +8,7 @@
 #include "spindle/submechanisms/numerical.hpp"
 #include "spindle/submechanisms/parallelogram_chain.hpp"
 #include "spindle/submechanisms/rrpr.hpp"
+#include "spindle/submechanisms/rus3.hpp"
 #include "spindle/submechanisms/rus6.hpp"
 #include "spindle/submechanisms/serial.hpp"
 #include "spindle/submechanisms/slider_crank.hpp"
@@ -41,6 +42,9 @@ const std::vector<AnalyticalType>& analyticalTypes() {
       {"2-SU[RRPR]+1U", {"2SURRPR+1U", "2SU[RRPR]+1U", "2-SU[RRPR]+1U", "2SPU+2RSU+1U"}, createSurrpr2u1Module},
       {"6-UPS", {"6UPS", "6-UPS"}, createUps6Module},
       {"6-RUS", {"6RUS", "6-RUS"}, createRus6Module},
+      // The orientation mechanism: three R-U-S legs around a central spherical joint. HyRoDyn's
+      // "3RUS2" is the ACTIVE ANKLE below, not this.
+      {"3-RUS", {"3RUS", "3-RUS", "3-RUS+1S", "3RUS+1S"}, createRus3Module},
       {"3-R[2-SS]", {"3RUS2", "3RUS2_ANKLE", "3-R[2-SS]", "3R2SS", "ACTIVE_ANKLE"}, createActiveAnkleModule},
       // Book §7.1.5: crank, rod with an SU or SS pair, slider (the SS rod's spin is held at 0).
       {"3D-SLIDER-CRANK",
