@@ -310,12 +310,13 @@ Rus3Module::Rus3Module(const ModuleSpec& spec, const std::string& source_file, c
                          count(spec.spanning_tree));
   }
   if (spec.independent.size() != 3) {
-    throw ModelError(source_file, who,
-                     "a 3-RUS module has three independent joints (the central spherical joint), not " +
-                         count(spec.independent));
+    throw ModelError(
+        source_file, who,
+        "a 3-RUS module has three independent joints (the central spherical joint), not " + count(spec.independent));
   }
   if (spec.active.size() != kLegs) {
-    throw ModelError(source_file, who, "a 3-RUS module has three active joints (the cranks), not " + count(spec.active));
+    throw ModelError(source_file, who,
+                     "a 3-RUS module has three active joints (the cranks), not " + count(spec.active));
   }
   detail::requireJointsInSpanningTree(spec, source_file, who);
 
@@ -349,8 +350,8 @@ Rus3Module::Rus3Module(const ModuleSpec& spec, const std::string& source_file, c
   int body = first;
   for (std::size_t k = 0; k < chain_.size(); ++k) {
     if (!independent(body)) {
-      bad("the independent joints must form one chain of three joints from the base link; '" +
-          model.joint_name[body] + "' follows '" + model.joint_name[model.parent[body]] + "'");
+      bad("the independent joints must form one chain of three joints from the base link; '" + model.joint_name[body] +
+          "' follows '" + model.joint_name[model.parent[body]] + "'");
     }
     if (!revolute(body)) bad("central joint '" + model.joint_name[body] + "' must be revolute");
     ChainJoint& c = chain_[k];

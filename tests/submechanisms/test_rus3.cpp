@@ -107,8 +107,8 @@ TEST(Rus3Module, AgreesWithTheNumericalTwin) {
   EXPECT_LT(eq, 1e-10);
   EXPECT_LT(eG, 1e-10);
   EXPECT_LT(eg, 1e-10);
-  std::printf("[ 3-RUS ] vs NUMERICAL (200 orientations within ±25°): max |dq| = %.2e, |dG| = %.2e, |dg| = %.2e\n",
-              eq, eG, eg);
+  std::printf("[ 3-RUS ] vs NUMERICAL (200 orientations within ±25°): max |dq| = %.2e, |dG| = %.2e, |dg| = %.2e\n", eq,
+              eG, eg);
 }
 
 TEST(Rus3Module, DerivativesMatchFiniteDifferences) {
@@ -193,16 +193,16 @@ TEST(Rus3Module, AssemblyModes) {
   int total = 0;
   int most = 0;
   for (int it = 0; it < 6; ++it) {
-    const Vector3 y = randomOrientation(rng);
+    // The first: an orientation whose crank angles have more modes than the reference's.
+    const Vector3 y = it == 0 ? Vector3(-0.3, 0.35, 0.4) : randomOrientation(rng);
     const Vector3 u = rus->actuated(y);
     for (const Rus3Module* mod : {rus.get(), &loose}) {
       const std::vector<Vector3> modes = mod->forwardSolutions(u);
       ASSERT_FALSE(modes.empty());
       // The physical solution is one of them, the one nearest the reference (its orientation).
       const Matrix3 R = mod->platformPose(y).R;
-      const bool has = std::any_of(modes.begin(), modes.end(), [&](const Vector3& m) {
-        return maxAbs(mod->platformPose(m).R - R) < 1e-9;
-      });
+      const bool has = std::any_of(modes.begin(), modes.end(),
+                                   [&](const Vector3& m) { return maxAbs(mod->platformPose(m).R - R) < 1e-9; });
       EXPECT_TRUE(has) << "u = " << u.transpose();
       for (std::size_t a = 0; a < modes.size(); ++a) {
         EXPECT_LT(maxAbs(mod->actuated(modes[a]) - u), 1e-10);
@@ -216,12 +216,19 @@ TEST(Rus3Module, AssemblyModes) {
       total += static_cast<int>(modes.size());
       most = std::max(most, static_cast<int>(modes.size()));
     }
+    // The forward map keeps the mode of its warm start: from 1° off each mode it returns that one.
+    ModuleState s = rus->createState();
+    for (const Vector3& m : rus->forwardSolutions(u)) {
+      rus->closure(VectorX(m + Vector3::Constant(1.0 * kDeg)), VectorX::Zero(3), s);
+      rus->independentFromActuated(u, s);
+      EXPECT_LT(maxAbs(s.y - m), 1e-10) << "mode " << m.transpose();
+    }
     // The interface returns the same.
     const std::vector<VectorX> via = rus->assemblyModes(u);
     ASSERT_EQ(via.size(), rus->forwardSolutions(u).size());
   }
-  std::printf("[ 3-RUS ] assembly modes of 6 random u (limited, loose): %d in all, at most %d\n", total, most);
-  EXPECT_GT(most, 1);
+  std::printf("[ 3-RUS ] assembly modes of 6 u (limited, loose): %d in all, at most %d\n", total, most);
+  EXPECT_GT(most, 2);
   EXPECT_TRUE(rus->forwardSolutions(Vector3::Constant(3.0)).empty());
 }
 
