@@ -68,7 +68,7 @@ void closure(benchmark::State& state, const Submechanism& mod, bool tracking) {
   const VectorX yd = VectorX::Constant(3, 0.3);
   ModuleState s = mod.createState();
   std::size_t k = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): Google Benchmark's loop
     mod.closure(ys[k], yd, s);
     benchmark::DoNotOptimize(s.g.data());
     k = k + 1 == ys.size() ? 0 : k + 1;
@@ -81,7 +81,7 @@ void forwardMap(benchmark::State& state, bool analytical) {
   for (const VectorX& y : trackingOrientations()) us.emplace_back(rus3().actuated(y));
   ModuleState s = mod.createState();
   std::size_t k = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): Google Benchmark's loop
     mod.independentFromActuated(us[k], s);
     benchmark::DoNotOptimize(s.y.data());
     k = k + 1 == us.size() ? 0 : k + 1;
@@ -97,7 +97,7 @@ void BM_Rus3ForwardMap_Numerical_Tracking(benchmark::State& s) { forwardMap(s, f
 
 void BM_Rus3AssemblyModes_16(benchmark::State& state) {
   const Vector3 u = rus3().actuated(Vector3(-0.3, 0.35, 0.4));
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): Google Benchmark's loop
     const std::vector<VectorX> modes = rus3().assemblyModes(u);
     benchmark::DoNotOptimize(modes.data());
   }

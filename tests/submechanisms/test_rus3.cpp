@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -24,6 +25,9 @@
 
 using namespace spindle;
 
+// gtest's assertion macros count as branches of each test body, and the tests print their measured
+// accuracies with printf, as the other module tests do.
+// NOLINTBEGIN(readability-function-cognitive-complexity, cppcoreguidelines-pro-type-vararg)
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -66,8 +70,10 @@ TEST(Rus3Module, JointTableAndGeometry) {
   EXPECT_LT(maxAbs(s.q), 1e-12);
   // The README's dimensions: the platform points at 6.0, 5.5, 6.5 cm from the centre (0.12 m above
   // the base), at azimuths 0°, 125°, 235° and heights 0, −1, +0.8 cm; cranks of 6.0, 6.5, 5.5 cm.
-  const double radius[] = {0.060, 0.055, 0.065}, azimuth[] = {0.0, 125.0, 235.0}, height[] = {0.0, -0.010, 0.008};
-  const double crank[] = {0.060, 0.065, 0.055};
+  const std::array<double, 3> radius = {0.060, 0.055, 0.065};
+  const std::array<double, 3> azimuth = {0.0, 125.0, 235.0};
+  const std::array<double, 3> height = {0.0, -0.010, 0.008};
+  const std::array<double, 3> crank = {0.060, 0.065, 0.055};
   for (int i = 0; i < 3; ++i) {
     const double phi = azimuth[i] * kDeg;
     const Vector3 p(radius[i] * std::cos(phi), radius[i] * std::sin(phi), height[i]);
@@ -91,9 +97,12 @@ TEST(Rus3Module, AgreesWithTheNumericalTwin) {
   const auto rus = makeRus(moduleOf("rus3_wrist.yml"));
   const NumericalModule numerical(moduleOf("rus3_wrist_numerical.yml"), "rus3_wrist_numerical.yml");
   EXPECT_EQ(numerical.constraintRows(), 9);
-  ModuleState sa = rus->createState(), sn = numerical.createState();
+  ModuleState sa = rus->createState();
+  ModuleState sn = numerical.createState();
   std::mt19937 rng(7);
-  double eq = 0.0, eG = 0.0, eg = 0.0;
+  double eq = 0.0;
+  double eG = 0.0;
+  double eg = 0.0;
   for (int it = 0; it < 200; ++it) {
     const VectorX y = randomOrientation(rng);
     const VectorX yd = test::randomVector(3, rng);
@@ -113,9 +122,11 @@ TEST(Rus3Module, AgreesWithTheNumericalTwin) {
 
 TEST(Rus3Module, DerivativesMatchFiniteDifferences) {
   const auto rus = makeRus(moduleOf("rus3_wrist.yml"));
-  ModuleState s = rus->createState(), t = rus->createState();
+  ModuleState s = rus->createState();
+  ModuleState t = rus->createState();
   std::mt19937 rng(11);
-  double eG = 0.0, eg = 0.0;
+  double eG = 0.0;
+  double eg = 0.0;
   const VectorX zero = VectorX::Zero(3);
   for (int it = 0; it < 50; ++it) {
     const VectorX y = randomOrientation(rng);
@@ -147,7 +158,8 @@ TEST(Rus3Module, ForwardMapRoundTrip) {
   const auto rus = makeRus(moduleOf("rus3_wrist.yml"));
   ModuleState s = rus->createState();
   std::mt19937 rng(17);
-  double ey = 0.0, eu = 0.0;
+  double ey = 0.0;
+  double eu = 0.0;
   for (int it = 0; it < 200; ++it) {
     const Vector3 y = randomOrientation(rng);
     const Vector3 u = rus->actuated(y);
@@ -238,7 +250,8 @@ TEST(Rus3Module, OutOfWorkspaceThrowsAndKeepsTheState) {
   ModuleState s = rus->createState();
   const Vector3 y0(0.1, -0.05, 0.2);
   rus->closure(y0, Vector3::Constant(0.3), s);
-  const VectorX y = s.y, q = s.q;
+  const VectorX y = s.y;
+  const VectorX q = s.q;
   const MatrixX G = s.G;
   const auto unchanged = [&] { return s.y == y && s.q == q && s.G == G; };
   const auto expectNumericalError = [&](const auto& call, const std::string& reason) {
@@ -324,7 +337,7 @@ TEST(Rus3Module, RegistryAliasesAndTopologyErrors) {
   s.file_path = test::writeTempFile("spindle_rus3_u_offset.urdf", urdf);
   const SubmechanismPtr m = createSubmechanism(s, "test.yml");
   EXPECT_EQ(m->typeName(), "NUMERICAL");
-  ASSERT_EQ(m->notes().size(), 1u);
+  ASSERT_EQ(m->notes().size(), 1U);
   EXPECT_NE(m->notes()[0].find("do not share their origin"), std::string::npos) << m->notes()[0];
   ModuleState st = m->createState();
   m->closure(VectorX::Constant(3, 0.05), VectorX::Zero(3), st);
@@ -339,11 +352,15 @@ TEST(Rus3Hybrid, LoadsAndRoundTripsTheDynamics) {
   EXPECT_EQ(hm.p, 3);
   EXPECT_EQ(hm.loops, 3);
   EXPECT_TRUE(hm.warnings.empty()) << hm.warnings.front();
-  HybridData hd(hm), nd(hn);
+  HybridData hd(hm);
+  HybridData nd(hn);
   std::mt19937 rng(31);
-  double e_rt = 0.0, e_tau = 0.0;
+  double e_rt = 0.0;
+  double e_tau = 0.0;
   for (int trial = 0; trial < 30; ++trial) {
-    const VectorX y = randomOrientation(rng), yd = test::randomVector(3, rng), ydd = test::randomVector(3, rng);
+    const VectorX y = randomOrientation(rng);
+    const VectorX yd = test::randomVector(3, rng);
+    const VectorX ydd = test::randomVector(3, rng);
     inverseDynamics(hm, hd, y, yd, ydd);
     const VectorX tau_u = hd.tau_u;
     inverseDynamics(hn, nd, y, yd, ydd);
@@ -358,3 +375,4 @@ TEST(Rus3Hybrid, LoadsAndRoundTripsTheDynamics) {
 }
 
 }  // namespace
+// NOLINTEND(readability-function-cognitive-complexity, cppcoreguidelines-pro-type-vararg)
