@@ -46,12 +46,13 @@ struct Rus3Options {
 /// Forward kinematics u → y: damped Newton on the IK from the previous y (s.y): the assembly
 /// mode continuous with the previous configuration. forwardSolutions / assemblyModes return every
 /// real solution found by Newton from an n × n × n grid of seeds over (−π, π]³ (Options::
-/// seed_grid, default 16: 4096 runs, seeds 22.5° apart), roots within 1e-8 in platform orientation
-/// merged (the chain's two Euler-angle solutions of one orientation are one mode; the y nearer 0
-/// is returned). Completeness is by dense seeding, not proven: a mode whose basin of attraction
-/// inside the workspace falls between the seeds is missed (the tests compare two densities).
-/// Only solutions with every leg on its q = 0 branches count (γ is defined there); with
-/// enforce_leg_limits, only those inside the URDF's leg limits.
+/// seed_grid, default 16: 4096 runs, seeds 22.5° apart; a seed outside the workspace is dropped,
+/// not moved), roots within 1e-8 in platform orientation merged (the chain's two Euler-angle
+/// solutions of one orientation are one mode; the y nearer 0 is returned). Completeness is by
+/// dense seeding, not proven: a mode whose basin of attraction inside the workspace falls between
+/// the seeds is missed (the tests compare 16³ and 24³ seeds). Only solutions with every leg on its
+/// q = 0 branches count (γ is defined there); with enforce_leg_limits, only those inside the
+/// URDF's leg limits.
 class Rus3Module final : public Submechanism {
  public:
   /// One R-U-S leg, resolved from the URDF at q = 0.
