@@ -1,8 +1,8 @@
 #include "spindle/submechanisms/rus3.hpp"
 
 #include "module_geometry.hpp"
+#include "newton3.hpp"
 #include "stewart_common.hpp"
-#include "torus_roots3.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -190,7 +190,7 @@ std::vector<Vector3> Rus3Module::forwardSolutions(const Vector3& u, int seed_gri
   const auto same = [this](const Vector3& a, const Vector3& b) {
     return (pose(a).T.R - pose(b).T.R).cwiseAbs().maxCoeff() < kSameOrientation;
   };
-  return detail::rootsOnTorus3(solve, same, seed_grid > 0 ? seed_grid : options_.seed_grid);
+  return detail::modesFromSeedGrid3(solve, same, seed_grid > 0 ? seed_grid : options_.seed_grid);
 }
 
 std::vector<VectorX> Rus3Module::assemblyModes(ConstVectorRef u) const {

@@ -395,6 +395,7 @@ TEST(NoAllocation, EveryModuleType) {
       {"slider_crank/slider_crank_su.urdf", "slider_crank/slider_crank_su.yml"},
       {"slider_crank/slider_crank_ss.urdf", "slider_crank/slider_crank_ss.yml"},
       {"parallelogram/double_parallelogram.urdf", "parallelogram/double_parallelogram.yml"},
+      {"rus3/rus3_wrist.urdf", "rus3/rus3_wrist.yml"},
   };
   std::vector<std::pair<std::string, HybridModel>> models;
   for (const auto& [urdf, yml] : files) {

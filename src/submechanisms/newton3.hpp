@@ -60,7 +60,7 @@ const char* dampedNewton3(Evaluate&& evaluate, const Vector3& u, Vector3& y, int
 /// Sorted by the distance from y = 0. Complete only if the grid is finer than every root's basin
 /// of attraction inside the workspace: the count is the count of basins the seeds hit.
 template <typename SolveFrom, typename Same>
-std::vector<Vector3> rootsOnTorus3(SolveFrom&& solve_from, Same&& same, int n) {
+std::vector<Vector3> modesFromSeedGrid3(SolveFrom&& solve_from, Same&& same, int n) {
   std::vector<Vector3> found;
   n = std::max(n, 2);
   constexpr double pi = std::numbers::pi;
