@@ -2,6 +2,7 @@
 
 #include "damped_newton.hpp"
 #include "module_geometry.hpp"
+#include "plain_vectors.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "../spatial/sin_cos.hpp"
 #include "spindle/algorithms/kinematics.hpp"
 #include "spindle/error.hpp"
 #include "spindle/io/urdf.hpp"
@@ -18,14 +20,14 @@ namespace spindle {
 
 namespace {
 
+using detail::angleOf;
 using detail::indexOf;
+using detail::M3;
 using detail::moduleLabel;
-using detail::pointAcceleration;
-using detail::pointAlong;
-using detail::pointVelocity;
 using detail::revoluteTwist;
-using detail::rotation;
 using detail::str;
+using detail::Twist;
+using detail::V3;
 
 using Vector2 = Eigen::Vector2d;
 using Matrix2 = Eigen::Matrix2d;
@@ -45,63 +47,110 @@ struct LegRoles {
 
 // The platform (link of U₂) in the base frame and the unit twists of U₁ and U₂.
 struct Spu2u1Module::Pose {
-  Matrix3 R;
-  Vector3 p;
-  Motion xi1, xi2;
+  M3 R;
+  V3 p;
+  Twist xi1, xi2;
 };
 
-// One leg for a platform pose (base frame).
+// One leg for a platform pose (base frame), in the plain vectors of the 2-SPRR+1U's closure (see
+// plain_vectors.hpp); the S angles are carried as their atan2 arguments.
 struct Spu2u1Module::LegState {
-  Vector3 k;  // rod end = platform point f
+  V3 k;    // rod end = platform point f
+  V3 rod;  // k − s
   double length = 0.0, stroke = 0.0;
-  double b1 = 0.0, b2 = 0.0;
-  Vector3 w1, w2, w3;  // S axes and rod axis
-  Matrix3 J_inv;       // of J = [w1 × (k − s), w2 × (k − s), w3]
+  // b_j = atan2(sin_b[j], cos_b[j]) (unnormalised).
+  std::array<double, 2> sin_b{0.0, 0.0};
+  std::array<double, 2> cos_b{1.0, 1.0};
+  V3 w1, w2, w3;  // S axes and rod axis
+  M3 J_inv;       // of J = [w1 × (k − s), w2 × (k − s), w3]
 };
 
 Spu2u1Module::Pose Spu2u1Module::platformPose(const Vector2& y) const {
   Pose P;
-  const Matrix3 R1 = X_u1_.R * rotation(a_u1_, y[y_u1_]);
-  const Matrix3 R2j = R1 * X_u2_.R;
-  const Vector3 p2 = X_u1_.p + R1 * X_u2_.p;
-  P.R = R2j * rotation(a_u2_, y[y_u2_]);
+  // The U₂ joint frame X_u1.R Rot(a_u1, θ) X_u2.R, its origin and the U₂ axis are linear in
+  // (cos θ, sin θ, 1 − cos θ): Rot(a, θ) = cos θ I + sin θ [a]× + (1 − cos θ) a aᵀ.
+  double sn = 0.0;
+  double c = 1.0;
+  detail::sinCos(y[y_u1_], sn, c);
+  const double v = 1.0 - c;
+  const auto mix = [&](const V3& k0, const V3& k1, const V3& k2) { return c * k0 + sn * k1 + v * k2; };
+  const M3 K0(u1_frame_[0]);
+  const M3 K1(u1_frame_[1]);
+  const M3 K2(u1_frame_[2]);
+  const M3 R2j(mix(K0.r0, K1.r0, K2.r0), mix(K0.r1, K1.r1, K2.r1), mix(K0.r2, K1.r2, K2.r2));
+  const V3 p2 = V3(X_u1_.p) + mix(V3(u1_origin_[0]), V3(u1_origin_[1]), V3(u1_origin_[2]));
+  double s2 = 0.0;
+  double c2 = 1.0;
+  detail::sinCos(y[y_u2_], s2, c2);
+  P.R = R2j * rotation(V3(a_u2_), c2, s2);
   P.p = p2;
-  P.xi1 = revoluteTwist(X_u1_.R * a_u1_, X_u1_.p);
-  P.xi2 = revoluteTwist(R2j * a_u2_, p2);
+  P.xi1 = {V3(xi_u1_.w), V3(xi_u1_.v)};
+  P.xi2 = revoluteTwist(mix(V3(u1_axis_[0]), V3(u1_axis_[1]), V3(u1_axis_[2])), p2);
   return P;
 }
 
 const char* Spu2u1Module::solveLeg(const Leg& leg, const Pose& P, LegState& l) const {
   const double tiny = kCollapseTolerance * length_scale_;
-  l.k = P.R * leg.f + P.p;
-  const Vector3 rod = l.k - leg.s;
-  l.length = rod.norm();
+  l.k = P.R * V3(leg.f) + P.p;
+  l.rod = l.k - V3(leg.s);
+  const double length2 = dot(l.rod, l.rod);
+  l.length = std::sqrt(length2);
   // The stroke from ‖o + d a‖ = d_i.
-  const double oa = leg.o.dot(leg.a);
-  const double disc = oa * oa - leg.o.squaredNorm() + l.length * l.length;
+  const double disc = leg.disc0 + length2;
   if (!(disc > tiny * tiny)) return "the rod cannot reach the platform point (below its minimum length)";
-  l.stroke = -oa + leg.stroke_sign * std::sqrt(disc);
-  const Vector3 a2 = leg.R12 * leg.a2;
-  const Vector3 rod_end = leg.R12 * (leg.o + l.stroke * leg.a);
-  if (!pointAlong(leg.a1, a2, rod_end, leg.R1.transpose() * rod, leg.u_branch, l.b1, l.b2)) {
+  l.stroke = -leg.oa + leg.stroke_sign * std::sqrt(disc);
+  return pointRod(leg, l);
+}
+
+const char* Spu2u1Module::pointRod(const Leg& leg, LegState& l) {
+  // detail::pointAlong (Paden–Kahan subproblem 2) in the base frame, as in the 2-SPRR+1U:
+  // Rot(w1, b1) Rot(a2, b2) rod_end = rod with a2 and rod_end the B_i2 axis and the rod end at
+  // b1 = b2 = 0. The atan2 arguments of b1 and b2 have the lengths ‖rod‖² − u1² and
+  // ‖rod_end‖² − u2², so their cosines and sines need no square root (and no trigonometry).
+  const V3 w1(leg.w1);
+  const V3 a2(leg.a2_0);
+  const V3 a_rod(leg.a_0);
+  const V3& v = l.rod;
+  const V3 rod_end = V3(leg.o_0) + l.stroke * a_rod;
+  const double ll = dot(rod_end, rod_end);
+  const double u1 = dot(w1, v);
+  const double u2 = dot(a2, rod_end);
+  const double alpha = (u1 - leg.c12 * u2) * leg.inv_ww12;
+  const double beta = (u2 - leg.c12 * u1) * leg.inv_ww12;
+  double gamma2 = (ll - alpha * alpha - beta * beta - 2.0 * alpha * beta * leg.c12) * leg.inv_ww12;
+  if (gamma2 < -detail::kPointAlongTolerance * ll || !std::isfinite(gamma2)) {
     return "the S joint cannot point the rod at the platform point";
   }
-  const Matrix3 R_b1 = leg.R1 * rotation(leg.a1, l.b1);
-  l.w1 = leg.R1 * leg.a1;
-  l.w2 = R_b1 * a2;
-  l.w3 = R_b1 * rotation(a2, l.b2) * leg.R12 * leg.a;
-  // J⁻¹ by cofactors: its rows are the cross products of J's columns over det J.
-  const Vector3 c1 = l.w1.cross(rod);
-  const Vector3 c2 = l.w2.cross(rod);
-  const Vector3 c23 = c2.cross(l.w3);
-  const double det = c1.dot(c23);
-  if (!(std::abs(det) > kCollapseTolerance * rod.squaredNorm())) {
+  const double inv_h1 = 1.0 / (dot(v, v) - u1 * u1);
+  const double inv_h2 = 1.0 / (ll - u2 * u2);
+  gamma2 = std::max(gamma2, 0.0);
+  const V3 z = alpha * w1 + beta * a2 + (leg.u_branch * std::sqrt(gamma2)) * V3(leg.w12);
+  // (a2·z = u2 and w1·z = u1: the last terms of angleAbout's cosine argument.)
+  l.sin_b[1] = dot(a2, cross(rod_end, z));
+  l.cos_b[1] = dot(rod_end, z) - u2 * u2;
+  l.sin_b[0] = dot(w1, cross(z, v));
+  l.cos_b[0] = dot(z, v) - u1 * u1;
+  const double c1 = l.cos_b[0] * inv_h1;
+  const double s1 = l.sin_b[0] * inv_h1;
+  const double c2 = l.cos_b[1] * inv_h2;
+  const double s2 = l.sin_b[1] * inv_h2;
+  l.w1 = w1;
+  l.w2 = rotate(w1, c1, s1, a2);
+  // Rot(a2, b2) a_rod (Rodrigues with the constants a2 × a_rod, a2·a_rod), turned by Rot(w1, b1).
+  const V3 a_rod2 = c2 * a_rod + s2 * V3(leg.a2_x_a_0) + ((1.0 - c2) * leg.a2_a_0) * a2;
+  l.w3 = rotate(w1, c1, s1, a_rod2);
+  // J⁻¹ by its adjugate: with J = [w1 × ρ, w2 × ρ, w3] (ρ = k − s), σ = ρ·w3 and μ = (w1 × w2)·ρ
+  // its rows are (w2·w3) ρ − σ w2, σ w1 − (w1·w3) ρ and μ ρ over det J = σ μ.
+  const V3& rho = l.rod;
+  const double sigma = dot(rho, l.w3);
+  const double mu = dot(cross(l.w1, l.w2), rho);
+  const double det = sigma * mu;
+  if (!(std::abs(det) > kCollapseTolerance * dot(rho, rho))) {
     return "the rod is aligned with the first axis of its S joint (singular S joint)";
   }
-  const double inv = 1.0 / det;
-  l.J_inv.row(0) = inv * c23;
-  l.J_inv.row(1) = inv * l.w3.cross(c1);
-  l.J_inv.row(2) = inv * c1.cross(c2);
+  const double inv_det = 1.0 / det;
+  l.J_inv = {(inv_det * dot(l.w2, l.w3)) * rho - (inv_det * sigma) * l.w2,
+             (inv_det * sigma) * l.w1 - (inv_det * dot(l.w1, l.w3)) * rho, (1.0 / sigma) * rho};
   return nullptr;
 }
 
@@ -114,8 +163,8 @@ const char* Spu2u1Module::evaluateActuators(const Vector2& y, Vector2& u, Matrix
     u[i] = l.stroke;
     if (!A) continue;
     for (int j = 0; j < 2; ++j) {
-      const Motion& xi = j == y_u1_ ? P.xi1 : P.xi2;
-      (*A)(i, j) = l.J_inv.row(2).dot(pointVelocity(xi, l.k));
+      const Twist& xi = j == y_u1_ ? P.xi1 : P.xi2;
+      (*A)(i, j) = dot(l.J_inv.r2, pointVelocity(xi, l.k));
     }
   }
   return nullptr;
@@ -235,6 +284,15 @@ Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_fil
   X_u2_ = model.joint_placement[u2];
   a_u1_ = model.axis[u1];
   a_u2_ = model.axis[u2];
+  xi_u1_ = revoluteTwist(X_u1_.R * a_u1_, X_u1_.p);
+  {
+    Matrix3 cross_a;
+    cross_a << 0.0, -a_u1_.z(), a_u1_.y(), a_u1_.z(), 0.0, -a_u1_.x(), -a_u1_.y(), a_u1_.x(), 0.0;
+    const Vector3 ra = X_u1_.R * a_u1_;
+    u1_frame_ = {X_u1_.R * X_u2_.R, X_u1_.R * cross_a * X_u2_.R, ra * (X_u2_.R.transpose() * a_u1_).transpose()};
+    u1_origin_ = {X_u1_.R * X_u2_.p, X_u1_.R * a_u1_.cross(X_u2_.p), a_u1_.dot(X_u2_.p) * ra};
+    for (int j = 0; j < 3; ++j) u1_axis_[j] = u1_frame_[j] * a_u2_;
+  }
   base_link_ = model.body_name[base];
   platform_link_ = model.body_name[u2];
   for (int b : model.children[u1]) {
@@ -319,6 +377,17 @@ Spu2u1Module::Spu2u1Module(const ModuleSpec& spec, const std::string& source_fil
       misfit("the rod '" + spec.active[i] + "' does not point away from its S joint");
     }
     leg.stroke_sign = oa > 0.0 ? 1.0 : -1.0;
+    leg.oa = oa;
+    leg.disc0 = oa * oa - leg.o.squaredNorm();
+    leg.w1 = leg.R1 * leg.a1;
+    leg.a2_0 = leg.R1 * leg.R12 * leg.a2;
+    leg.a_0 = leg.R1 * leg.R12 * leg.a;
+    leg.o_0 = leg.R1 * leg.R12 * leg.o;
+    leg.w12 = leg.w1.cross(leg.a2_0);
+    leg.a2_x_a_0 = leg.a2_0.cross(leg.a_0);
+    leg.a2_a_0 = leg.a2_0.dot(leg.a_0);
+    leg.c12 = leg.w1.dot(leg.a2_0);
+    leg.inv_ww12 = 1.0 / leg.w12.squaredNorm();
     // The rod end at q = 0 is a point of the platform.
     leg.f = T_p0.inverse().act(data.oMi[act].p);
     const Vector3 l0 = leg.R12 * leg.o;
@@ -364,10 +433,11 @@ void Spu2u1Module::closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) 
 void Spu2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s) const {
   if (!y.allFinite() || !yd.allFinite()) fail("y or ẏ is not finite");
   const Pose P = platformPose(y);
-  const Motion V_P = yd[y_u1_] * P.xi1 + yd[y_u2_] * P.xi2;
+  const Twist V_P = yd[y_u1_] * P.xi1 + yd[y_u2_] * P.xi2;
   // The platform's acceleration at ÿ = 0: the U₂ screw turns with the U₁ link.
-  const Motion A_P = (yd[y_u1_] * yd[y_u2_]) * P.xi1.cross(P.xi2);
+  const Twist A_P = (yd[y_u1_] * yd[y_u2_]) * cross(P.xi1, P.xi2);
 
+  // Everything goes into locals first, so that s stays untouched if y is outside the workspace.
   VectorQ q = VectorQ::Zero();
   VectorQ g = VectorQ::Zero();
   MatrixG G = MatrixG::Zero();
@@ -376,34 +446,42 @@ void Spu2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s) 
   G(i_u1_, y_u1_) = 1.0;
   G(i_u2_, y_u2_) = 1.0;
 
-  for (const Leg& leg : legs_) {
-    LegState l;
-    if (const char* why = solveLeg(leg, P, l)) {
+  // The legs are independent; solved side by side, so that their (long, latency bound) chains of
+  // square roots and divisions overlap.
+  std::array<LegState, 2> legs;
+  for (int i = 0; i < 2; ++i) {
+    if (const char* why = solveLeg(legs_[i], P, legs[i])) {
       fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
     }
-    q[leg.iB1] = l.b1;
-    q[leg.iB2] = l.b2;
-    q[leg.iAct] = l.stroke;
+  }
+  for (int i = 0; i < 2; ++i) {
+    const Leg& leg = legs_[i];
+    const LegState& l = legs[i];
     for (int j = 0; j < 2; ++j) {
-      const Vector3 x = l.J_inv * pointVelocity(j == y_u1_ ? P.xi1 : P.xi2, l.k);
-      G(leg.iB1, j) = x[0];
-      G(leg.iB2, j) = x[1];
-      G(leg.iAct, j) = x[2];
+      const V3 x = l.J_inv * pointVelocity(j == y_u1_ ? P.xi1 : P.xi2, l.k);
+      G(leg.iB1, j) = x.x;
+      G(leg.iB2, j) = x.y;
+      G(leg.iAct, j) = x.z;
     }
-    // g: k̈ of the rod (J ẍ + bias) equals the platform point's acceleration at ÿ = 0.
-    const Vector3 v_k = pointVelocity(V_P, l.k);
-    const Vector3 x = l.J_inv * v_k;
-    const Motion xi1 = revoluteTwist(l.w1, leg.s);
-    const Motion xi2 = revoluteTwist(l.w2, leg.s);
-    const Motion xi3(Vector3::Zero(), l.w3);
-    const Motion V1 = x[0] * xi1;
-    const Motion V2 = V1 + x[1] * xi2;
-    const Motion V_A = V2 + x[2] * xi3;
-    const Motion bias = x[1] * V1.cross(xi2) + x[2] * V2.cross(xi3);
-    const Vector3 acc = l.J_inv * (pointAcceleration(A_P, V_P, l.k) - pointVelocity(bias, l.k) - V_A.w.cross(v_k));
-    g[leg.iB1] = acc[0];
-    g[leg.iB2] = acc[1];
-    g[leg.iAct] = acc[2];
+    // g: k̈ = J q̈ + J̇ q̇ equals the platform point's acceleration at ÿ = 0. The chain B_i1, B_i2,
+    // Act_i about s: the rod turns with ω = ḃ1 w1 + ḃ2 w2 and slides at ḋ along w3, so
+    // J̇ q̇ = ḃ1 ḃ2 (w1 × w2) × (k − s) + ḋ ω × w3 + ω × k̇.
+    const V3 v_k = pointVelocity(V_P, l.k);
+    const V3 rate = l.J_inv * v_k;
+    const V3 w_rod = rate.x * l.w1 + rate.y * l.w2;
+    const V3 dw_bias = (rate.x * rate.y) * cross(l.w1, l.w2);
+    const V3 a_k = A_P.v + cross(A_P.w, l.k) + cross(V_P.w, v_k);
+    const V3 acc = l.J_inv * (a_k - rate.z * cross(w_rod, l.w3) - cross(dw_bias, l.rod) - cross(w_rod, v_k));
+    g[leg.iB1] = acc.x;
+    g[leg.iB2] = acc.y;
+    g[leg.iAct] = acc.z;
+  }
+  for (int i = 0; i < 2; ++i) {
+    const Leg& leg = legs_[i];
+    const LegState& l = legs[i];
+    q[leg.iB1] = angleOf(l.sin_b[0], l.cos_b[0]);
+    q[leg.iB2] = angleOf(l.sin_b[1], l.cos_b[1]);
+    q[leg.iAct] = l.stroke;
   }
 
   s.y = y;

@@ -52,6 +52,18 @@ class Spu2u1Module final : public Submechanism {
     Vector3 a;                 ///< prismatic axis in the B_i2 link frame: rod end = o + d a
     double stroke_sign = 1.0;  ///< root of ‖o + d a‖ = d_i that gives d = 0 at q = 0
     double u_branch = 1.0;     ///< which of the two B_i1/B_i2 solutions holds q = 0
+    // Derived from the above for the closure.
+    double oa = 0.0;        ///< o·a [m]
+    double disc0 = 0.0;     ///< (o·a)² − ‖o‖² [m²]
+    Vector3 w1;             ///< B_i1 axis in the base frame
+    Vector3 a2_0;           ///< B_i2 axis in the base frame at b1 = b2 = 0
+    Vector3 a_0;            ///< prismatic axis in the base frame at b1 = b2 = 0
+    Vector3 o_0;            ///< o in the base frame at b1 = b2 = 0 [m]
+    Vector3 w12;            ///< w1 × a2_0
+    Vector3 a2_x_a_0;       ///< a2_0 × a_0
+    double a2_a_0 = 0.0;    ///< a2_0·a_0
+    double c12 = 0.0;       ///< w1·a2_0
+    double inv_ww12 = 1.0;  ///< 1 / ‖w12‖²
     ///@{
     int iB1 = -1, iB2 = -1, iAct = -1;  ///< module coordinates (indices into q) of B_i1, B_i2, Act_i
     ///@}
@@ -109,6 +121,8 @@ class Spu2u1Module final : public Submechanism {
   struct Pose;
   struct LegState;
   Pose platformPose(const Eigen::Vector2d& y) const;
+  /// B_i1, B_i2 pointing the rod at the rod end, the leg's axes and the inverse of its Jacobian.
+  static const char* pointRod(const Leg& leg, LegState& l);
   /// The leg for the platform pose; nullptr, or why y is outside the workspace.
   const char* solveLeg(const Leg& leg, const Pose& P, LegState& l) const;
   const char* evaluateActuators(const Eigen::Vector2d& y, Eigen::Vector2d& u, Eigen::Matrix2d* A) const;
@@ -118,8 +132,13 @@ class Spu2u1Module final : public Submechanism {
 
   std::string source_;
   Spu2u1Options options_;
-  SE3 X_u1_, X_u2_;          ///< U₁ in the base frame, U₂ in the U₁ link
-  Vector3 a_u1_, a_u2_;      ///< their axes in the joint frames
+  SE3 X_u1_, X_u2_;      ///< U₁ in the base frame, U₂ in the U₁ link
+  Vector3 a_u1_, a_u2_;  ///< their axes in the joint frames
+  Motion xi_u1_;         ///< unit twist of U₁ (base frame)
+  /// The U₂ joint frame, its origin relative to U₁'s and the U₂ axis in the base frame are
+  /// [0] cos θ + [1] sin θ + [2] (1 − cos θ) of the U₁ angle θ.
+  std::array<Matrix3, 3> u1_frame_;
+  std::array<Vector3, 3> u1_origin_, u1_axis_;
   int i_u1_ = 0, i_u2_ = 1;  ///< module coordinates
   int y_u1_ = 0, y_u2_ = 1;  ///< positions in y (spec.independent order)
   std::array<Leg, 2> legs_;
