@@ -130,7 +130,13 @@ inline constexpr std::array<std::array<HiLo, 9>, 4> kAngleBase = {{
       {2.356194490192345, 9.184850993605148e-17}}},
 }};
 
-inline double angleOf(double y, double x) {
+/// Sign of u in the octant's reflection b of kAngleBase.
+inline constexpr std::array<double, 4> kOctantSign = {1.0, -1.0, -1.0, 1.0};
+
+// Branch-free (min/max, table lookups, copysign) and inlined: its arguments are random in the
+// closures, where every data-dependent branch mispredicts half of the time, and the closures'
+// six calls are independent and can overlap.
+[[gnu::always_inline]] inline double angleOf(double y, double x) {
 #if defined(__FP_FAST_FMA)
   const double ax = std::abs(x);
   const double ay = std::abs(y);
@@ -138,8 +144,8 @@ inline double angleOf(double y, double x) {
     return std::atan2(y, x);
   }
   const bool swap = ay > ax;
-  const double num = swap ? ax : ay;
-  const double den = swap ? ay : ax;
+  const double num = std::min(ax, ay);
+  const double den = std::max(ax, ay);
   const int k = static_cast<int>(8.0 * (num / den) + 0.5);
   const double c = 0.125 * k;
   // u = (num − c den)/(den + c num). The numerator cancels: num − c den exactly as nn + nn_lo
@@ -148,13 +154,17 @@ inline double angleOf(double y, double x) {
   const double nn = num - ph;
   const double nn_lo = -std::fma(c, den, -ph);
   const double dd = std::fma(c, num, den);
-  const double u = nn / dd;
-  const double u_lo = (std::fma(-u, dd, nn) + nn_lo) / dd;
+  // u by the reciprocal: one division, and not in series with a second one; u's rounding error
+  // (now up to about an ulp) is the exact residual over dd, which the reciprocal's relative
+  // error of 1e-16 leaves accurate far beyond the result's ulp.
+  const double inv_dd = 1.0 / dd;
+  const double u = nn * inv_dd;
+  const double u_lo = (std::fma(-u, dd, nn) + nn_lo) * inv_dd;
   const double s = u * u;
   const double q =
       -1.0 / 3.0 + s * (1.0 / 5.0 + s * (-1.0 / 7.0 + s * (1.0 / 9.0 + s * (-1.0 / 11.0 + s * (1.0 / 13.0)))));
   const int b = (swap ? 1 : 0) + (x < 0.0 ? 2 : 0);
-  const double sign = b == 0 || b == 3 ? 1.0 : -1.0;
+  const double sign = kOctantSign[b];
   const double v = sign * u;
   const double v_lo = sign * (u_lo + u * (s * q));
   // hi + v exactly as r0 + e0 (Fast2Sum: |hi| ≥ |v|), then the small terms.
@@ -162,7 +172,7 @@ inline double angleOf(double y, double x) {
   const double r0 = hi + v;
   const double e0 = (hi - r0) + v;
   const double r = r0 + (e0 + (kAngleBase[b][k].lo + v_lo));
-  return std::signbit(y) ? -r : r;
+  return std::copysign(r, y);  // r ≥ 0
 #else
   return std::atan2(y, x);
 #endif

@@ -202,8 +202,12 @@ const char* Sprr2u1Module::pointRod(const Leg& leg, LegState& l) {
   if (gamma2 < -detail::kPointAlongTolerance * ll || !std::isfinite(gamma2)) {
     return "the S joint cannot point the rod at the offset link";
   }
-  const double inv_h1 = 1.0 / (dot(v, v) - u1 * u1);
-  const double inv_h2 = 1.0 / (ll - u2 * u2);
+  // 1/h1 and 1/h2 from one division.
+  const double h1 = dot(v, v) - u1 * u1;
+  const double h2 = ll - u2 * u2;
+  const double inv_h12 = 1.0 / (h1 * h2);
+  const double inv_h1 = h2 * inv_h12;
+  const double inv_h2 = h1 * inv_h12;
   gamma2 = std::max(gamma2, 0.0);
   const V3 z = alpha * w1 + beta * a2 + (leg.u_branch * std::sqrt(gamma2)) * V3(leg.w12);
   // (a2·z = u2 and w1·z = u1: the last terms of angleAbout's cosine argument.)
@@ -236,7 +240,7 @@ const char* Sprr2u1Module::legJacobian(const Leg& leg, LegState& l) {
     return "the rod is aligned with the first axis of its S joint (singular S joint)";
   }
   const double inv_det = 1.0 / det;
-  const double inv_sigma = 1.0 / sigma;
+  const double inv_sigma = inv_det * mu;
   l.J_inv = {(inv_det * dot(l.w2, l.w3)) * rho - (inv_det * sigma) * l.w2,
              (inv_det * sigma) * l.w1 - (inv_det * dot(l.w1, l.w3)) * rho, inv_sigma * rho};
   l.x_E = l.J_inv * (leg.r * l.t);
@@ -266,7 +270,7 @@ const char* Sprr2u1Module::placeCircle(const Leg& leg, const Pose& foot, LegStat
   l.q_hat = cross(l.n, l.p_hat);
   // τ·(s − k) = 0 with k = c + r (cos β p̂ + sin β q̂): ρ (τ_m cos β − τ_t sin β) = τ_m r − τ_n w,
   // β = ±acos χ − φ with φ = atan2(τ_t, τ_m); cos β and sin β without the angles.
-  const double chi = (leg.tau[1] * leg.r - leg.tau[0] * w) * (inv_rho / leg.tau_plane);
+  const double chi = (leg.tau[1] * leg.r - leg.tau[0] * w) * (inv_rho * leg.inv_tau_plane);
   if (!(std::abs(chi) < 1.0)) return "the rod cannot stay perpendicular to the revolute at its end";
   const double sin_acos = leg.beta_branch * std::sqrt((1.0 - chi) * (1.0 + chi));
   return placeRodEnd(leg, chi * leg.tau_cos + sin_acos * leg.tau_sin, sin_acos * leg.tau_cos - chi * leg.tau_sin, l);
@@ -669,6 +673,7 @@ Sprr2u1Module::Sprr2u1Module(const ModuleSpec& spec, const std::string& source_f
     const Vector3 tau0 = (t0 - t0.dot(rod0) * rod0).normalized();
     leg.tau = Vector3(tau0.dot(n0), tau0.dot(m0), tau0.dot(t0));
     leg.tau_plane = std::hypot(leg.tau[1], leg.tau[2]);
+    leg.inv_tau_plane = 1.0 / leg.tau_plane;
     leg.tau_phase = std::atan2(leg.tau[2], leg.tau[1]);
     leg.tau_cos = leg.tau[1] / leg.tau_plane;
     leg.tau_sin = leg.tau[2] / leg.tau_plane;
@@ -742,6 +747,20 @@ void Sprr2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s)
   if (const char* why = solveLegs(foot, legs)) {
     fail("y = (" + str(y[0]) + ", " + str(y[1]) + ") rad is outside the workspace: " + why);
   }
+  // Positions first: E turns m₀ onto m̂ on the foot (detail::angleAbout), the S angles from their
+  // atan2 arguments. Their divisions run while the long dependent chain of G and g below waits
+  // on its own (after it, the out-of-order window could not reach them).
+  for (int i = 0; i < 2; ++i) {
+    const Leg& leg = legs_[i];
+    const LegState& l = legs[i];
+    const V3 n(leg.n);
+    const V3 m0(leg.m0);
+    const V3 m = transposeTimes(foot.R, l.m);
+    q[leg.iE] = angleOf(dot(n, cross(m0, m)), dot(m0, m) - dot(n, m0) * dot(n, m));
+    q[leg.iB1] = angleOf(l.sin_b[0], l.cos_b[0]);
+    q[leg.iB2] = angleOf(l.sin_b[1], l.cos_b[1]);
+    q[leg.iAct] = l.stroke;
+  }
   // Leg by leg, side by side as in solveLegs.
   for (int i = 0; i < 2; ++i) {
     const Leg& leg = legs_[i];
@@ -790,20 +809,6 @@ void Sprr2u1Module::closeAt(const Vector2& y, const Vector2& yd, ModuleState& s)
     g[leg.iB2] = acc.y;
     g[leg.iAct] = acc.z;
   }
-  // Positions: E turns m₀ onto m̂ on the foot (detail::angleAbout); the S angles from their atan2
-  // arguments.
-  for (int i = 0; i < 2; ++i) {
-    const Leg& leg = legs_[i];
-    const LegState& l = legs[i];
-    const V3 n(leg.n);
-    const V3 m0(leg.m0);
-    const V3 m = transposeTimes(foot.R, l.m);
-    q[leg.iE] = angleOf(dot(n, cross(m0, m)), dot(m0, m) - dot(n, m0) * dot(n, m));
-    q[leg.iB1] = angleOf(l.sin_b[0], l.cos_b[0]);
-    q[leg.iB2] = angleOf(l.sin_b[1], l.cos_b[1]);
-    q[leg.iAct] = l.stroke;
-  }
-
   s.y = y;
   s.q = q;
   s.G = G;

@@ -121,8 +121,12 @@ const char* Spu2u1Module::pointRod(const Leg& leg, LegState& l) {
   if (gamma2 < -detail::kPointAlongTolerance * ll || !std::isfinite(gamma2)) {
     return "the S joint cannot point the rod at the platform point";
   }
-  const double inv_h1 = 1.0 / (dot(v, v) - u1 * u1);
-  const double inv_h2 = 1.0 / (ll - u2 * u2);
+  // 1/h1 and 1/h2 from one division.
+  const double h1 = dot(v, v) - u1 * u1;
+  const double h2 = ll - u2 * u2;
+  const double inv_h12 = 1.0 / (h1 * h2);
+  const double inv_h1 = h2 * inv_h12;
+  const double inv_h2 = h1 * inv_h12;
   gamma2 = std::max(gamma2, 0.0);
   const V3 z = alpha * w1 + beta * a2 + (leg.u_branch * std::sqrt(gamma2)) * V3(leg.w12);
   // (a2·z = u2 and w1·z = u1: the last terms of angleAbout's cosine argument.)
@@ -150,7 +154,7 @@ const char* Spu2u1Module::pointRod(const Leg& leg, LegState& l) {
   }
   const double inv_det = 1.0 / det;
   l.J_inv = {(inv_det * dot(l.w2, l.w3)) * rho - (inv_det * sigma) * l.w2,
-             (inv_det * sigma) * l.w1 - (inv_det * dot(l.w1, l.w3)) * rho, (1.0 / sigma) * rho};
+             (inv_det * sigma) * l.w1 - (inv_det * dot(l.w1, l.w3)) * rho, (inv_det * mu) * rho};
   return nullptr;
 }
 

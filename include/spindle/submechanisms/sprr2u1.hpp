@@ -75,19 +75,20 @@ class Sprr2u1Module final : public Submechanism {
     double stroke_sign = 1.0;   ///< root of ‖o + d a‖ = d_i that gives d = 0 at q = 0
     double u_branch = 1.0;      ///< which of the two B_i1/B_i2 solutions holds q = 0
     // Derived from the above for the closure.
-    double tau_cos = 0.0;   ///< cos of tau_phase
-    double tau_sin = 1.0;   ///< sin of tau_phase
-    double oa = 0.0;        ///< o·a [m]
-    double disc0 = 0.0;     ///< (o·a)² − ‖o‖² [m²]
-    Vector3 w1;             ///< B_i1 axis in the base frame
-    Vector3 a2_0;           ///< B_i2 axis in the base frame at b1 = b2 = 0
-    Vector3 a_0;            ///< prismatic axis in the base frame at b1 = b2 = 0
-    Vector3 o_0;            ///< o in the base frame at b1 = b2 = 0 [m]
-    Vector3 w12;            ///< w1 × a2_0
-    Vector3 a2_x_a_0;       ///< a2_0 × a_0
-    double a2_a_0 = 0.0;    ///< a2_0·a_0
-    double c12 = 0.0;       ///< w1·a2_0
-    double inv_ww12 = 1.0;  ///< 1 / ‖w12‖²
+    double inv_tau_plane = 1.0;  ///< 1 / tau_plane
+    double tau_cos = 0.0;        ///< cos of tau_phase
+    double tau_sin = 1.0;        ///< sin of tau_phase
+    double oa = 0.0;             ///< o·a [m]
+    double disc0 = 0.0;          ///< (o·a)² − ‖o‖² [m²]
+    Vector3 w1;                  ///< B_i1 axis in the base frame
+    Vector3 a2_0;                ///< B_i2 axis in the base frame at b1 = b2 = 0
+    Vector3 a_0;                 ///< prismatic axis in the base frame at b1 = b2 = 0
+    Vector3 o_0;                 ///< o in the base frame at b1 = b2 = 0 [m]
+    Vector3 w12;                 ///< w1 × a2_0
+    Vector3 a2_x_a_0;            ///< a2_0 × a_0
+    double a2_a_0 = 0.0;         ///< a2_0·a_0
+    double c12 = 0.0;            ///< w1·a2_0
+    double inv_ww12 = 1.0;       ///< 1 / ‖w12‖²
     ///@{
     int iE = -1, iB1 = -1, iB2 = -1, iAct = -1;  ///< module coordinates (indices into q) of E_i, B_i1, B_i2, Act_i
     ///@}
