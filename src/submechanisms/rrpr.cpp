@@ -1,6 +1,7 @@
 #include "spindle/submechanisms/rrpr.hpp"
 
 #include "module_geometry.hpp"
+#include "plain_vectors.hpp"
 
 #include "spindle/submechanisms/numerical.hpp"
 
@@ -219,15 +220,18 @@ void RrprModule::closeAt(double theta, double theta_dot, ModuleState& s) const {
   const Vector2 n_hat(-geo.e_hat.y(), geo.e_hat.x());
   const Vector2 w = ell * geo.e_hat + geo.h * n_hat;  // attachment point at φ = 0
   // Book eq. 7.17 generalised: φ turns w onto p.
-  const double phi = std::atan2(cross2(w, p), w.dot(p));
+  // (detail::angleOf: glibc's atan2 was a third of the closure.)
+  const double phi = detail::angleOf(cross2(w, p), w.dot(p));
 
   // φ = ∠p − atan2(h, ℓ), differentiated twice in θ (book eqs. 7.20, 7.22 for h = 0).
   const double pp1 = p.dot(p1);
-  const double ell_1 = pp1 / ell;
-  const double ell_2 = (p1.squaredNorm() + p.dot(p2) - ell_1 * ell_1) / ell;
+  const double inv_ell = 1.0 / ell;
+  const double inv_rho2 = 1.0 / rho2;
+  const double ell_1 = pp1 * inv_ell;
+  const double ell_2 = (p1.squaredNorm() + p.dot(p2) - ell_1 * ell_1) * inv_ell;
   const double num_1 = cross2(p, p1) + geo.h * ell_1;
-  const double phi_1 = num_1 / rho2;
-  const double phi_2 = (cross2(p, p2) + geo.h * ell_2 - 2.0 * phi_1 * pp1) / rho2;
+  const double phi_1 = num_1 * inv_rho2;
+  const double phi_2 = (cross2(p, p2) + geo.h * ell_2 - 2.0 * phi_1 * pp1) * inv_rho2;
 
   s.y[0] = theta;
   s.q[i_crank_] = theta;
