@@ -7,7 +7,8 @@
 //
 // "random": each call takes the next of 64 random crank states within ±20° (a cold-ish warm start
 // from an unrelated state); "tracking": consecutive states 1 ms apart along a smooth motion, as in
-// a control loop. Also: the book's RIKM (rotative inverse) of the analytical module.
+// a control loop. Also: the book's RIKM (rotative inverse) of the analytical module, and
+// platformPoses (every assembly mode: Newton from a 12³ seed grid) for random crank states.
 
 #include <benchmark/benchmark.h>
 
@@ -77,6 +78,17 @@ void rotativeInverse(benchmark::State& state) {
   }
 }
 
+void platformPoses(benchmark::State& state) {
+  const auto m = std::dynamic_pointer_cast<const ActiveAnkleModule>(module("active_ankle.yml"));
+  const std::vector<Vector3> ys = states(false);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    std::vector<AnklePose> poses = m->platformPoses(ys[i]);
+    benchmark::DoNotOptimize(poses.data());
+    i = (i + 1) % ys.size();
+  }
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(closure, random_analytical, std::string("active_ankle.yml"), false);
@@ -84,5 +96,6 @@ BENCHMARK_CAPTURE(closure, random_numerical, std::string("active_ankle_numerical
 BENCHMARK_CAPTURE(closure, tracking_analytical, std::string("active_ankle.yml"), true);
 BENCHMARK_CAPTURE(closure, tracking_numerical, std::string("active_ankle_numerical.yml"), true);
 BENCHMARK(rotativeInverse);
+BENCHMARK(platformPoses)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -460,6 +460,43 @@ void ActiveAnkleModule::independentFromActuated(ConstVectorRef u, ModuleState& s
   closure(u3, zero, s);
 }
 
+std::vector<VectorX> ActiveAnkleModule::assemblyModes(ConstVectorRef u) const {
+  if (u.size() != 3 || !u.allFinite()) fail("assemblyModes needs 3 finite actuator values");
+  const Vector3 u3 = u;
+  for (AnklePose pose : platformPoses(u3)) {
+    Kinematics k;
+    if (solve(u3, pose, k)) continue;
+    const VectorQ q = positions(u3, k);
+    bool inside = true;
+    for (int c = 0; c < kJoints && inside; ++c) {
+      inside = q[c] >= lower_[c] - kLimitSlack && q[c] <= upper_[c] + kLimitSlack;
+    }
+    if (inside) return {VectorX(u3)};
+  }
+  return {};
+}
+
+std::vector<AnklePose> ActiveAnkleModule::platformPoses(const Vector3& y, int grid) const {
+  if (!y.allFinite()) fail("platformPoses needs finite crank angles");
+  AnklePose reference;
+  reference.R = R_A_;
+  reference.e = origin0_;
+  return active_ankle::forwardKinematicsAll(geometry_, y, reference, grid);
+}
+
+void ActiveAnkleModule::closureFrom(const AnklePose& start, ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const {
+  auto* work = dynamic_cast<ActiveAnkleWorkspace*>(s.work.get());
+  if (!work) fail("closureFrom needs a state made by this module's createState()");
+  const AnklePose previous = work->pose;
+  work->pose = start;
+  try {
+    closure(y, yd, s);
+  } catch (...) {
+    work->pose = previous;
+    throw;
+  }
+}
+
 SubmechanismPtr createActiveAnkleModule(const ModuleSpec& spec, const std::string& source_file) {
   return std::make_shared<ActiveAnkleModule>(spec, source_file);
 }

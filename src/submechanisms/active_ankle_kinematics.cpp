@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "torus_roots3.hpp"
+
 namespace spindle::active_ankle {
 
 namespace {
@@ -288,6 +290,39 @@ const char* forwardKinematics(const ActiveAnkleGeometry& g, const Vector3& q, An
     x.e += step.tail<3>();
   }
   return "Newton's method on the rod equations did not converge (no assembly)";
+}
+
+std::vector<AnklePose> forwardKinematicsAll(const ActiveAnkleGeometry& g, const Vector3& q, const AnklePose& reference,
+                                            int grid) {
+  if (!q.allFinite()) return {};
+  const double scale = scaleOf(g);
+  // From far seeds Newton needs more steps than from a warm start (0.3 rad per step at most).
+  constexpr int kIterations = 80;
+  constexpr double kSame = 1e-8;
+  const auto from_seed = [&](const Vector3& angles, const auto& emit) {
+    AnklePose seed;
+    seed.R = (Eigen::AngleAxisd(angles[0], Vector3::UnitX()) * Eigen::AngleAxisd(angles[1], Vector3::UnitY()) *
+              Eigen::AngleAxisd(angles[2], Vector3::UnitZ()))
+                 .toRotationMatrix();
+    for (const AnkleMode mode : {AnkleMode::Normal, AnkleMode::UpsideDown}) {
+      if (relaxedTranslativeForwardKinematics(g, q, seed.R, mode, seed.e)) {
+        if (mode == AnkleMode::UpsideDown) return;  // the same seed as the Normal one
+        seed.e = g.reference_origin;
+      }
+      AnklePose x = seed;
+      if (!forwardKinematics(g, q, x, kIterations)) emit(x);
+    }
+  };
+  const auto same = [&](const AnklePose& a, const AnklePose& b) {
+    return (a.R - b.R).cwiseAbs().maxCoeff() < kSame && (a.e - b.e).cwiseAbs().maxCoeff() < kSame * scale;
+  };
+  std::vector<AnklePose> found = detail::rootsOnTorus3<AnklePose>(from_seed, same, grid);
+  const auto distance = [&](const AnklePose& p) {
+    return (p.R - reference.R).norm() + (p.e - reference.e).norm() / scale;
+  };
+  std::sort(found.begin(), found.end(),
+            [&](const AnklePose& a, const AnklePose& b) { return distance(a) < distance(b); });
+  return found;
 }
 
 }  // namespace spindle::active_ankle

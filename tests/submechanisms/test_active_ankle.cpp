@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -191,6 +192,73 @@ TEST(ActiveAnkleKinematics, RikmTable56UpsideDownMode) {
   pose.R = bookRotation();
   pose.e = r.e;
   EXPECT_LT(maxAbs(rodLengthErrors(book(), r.q, pose)), 1e-6);  // √ε
+}
+
+// Every forward solution: checked by the closed-form IKM (an independent method), rod lengths,
+// distinctness, and stability of the count under a finer seed grid.
+TEST(ActiveAnkleKinematics, AllAssemblyModes) {
+  const ActiveAnkleGeometry& g = book();
+  const AnklePose reference;
+  std::mt19937 rng(29);
+  std::vector<Vector3> us = {Vector3::Zero(), Vector3(5, 10, 15) * kDeg};
+  for (int it = 0; it < 4; ++it) us.push_back(randomCranks(rng, 25 * kDeg));
+  for (const Vector3& u : us) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<AnklePose> modes = forwardKinematicsAll(g, u, reference);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const std::vector<AnklePose> fine = forwardKinematicsAll(g, u, reference, 20);
+    ASSERT_FALSE(modes.empty());
+    EXPECT_EQ(modes.size(), fine.size()) << "u = " << u.transpose();
+    // The physical pose (Newton from the reference) is among them, and nearest the reference.
+    AnklePose physical;
+    ASSERT_EQ(forwardKinematics(g, u, physical), nullptr);
+    EXPECT_LT(maxAbs(modes[0].R - physical.R), 1e-10);
+    EXPECT_LT(maxAbs(modes[0].e - physical.e), 1e-12);
+    double e_ik = 0.0;
+    double e_rod = 0.0;
+    double gap = kPi;
+    for (std::size_t a = 0; a < modes.size(); ++a) {
+      const AnklePose& p = modes[a];
+      EXPECT_LT(maxAbs(p.R.transpose() * p.R - Matrix3::Identity()), 1e-12);
+      EXPECT_GT(p.R.determinant(), 0.0);
+      // The rods, with the crank points rotated here (not by crankPoints).
+      for (int i = 0; i < 6; ++i) {
+        const int k = i / 2;
+        const Vector3 c = g.centre[k] + Eigen::AngleAxisd(u[k], g.axis[k]) * g.crank_point[i];
+        e_rod = std::max(e_rod, std::abs((p.e + p.R * g.ee_point[i] - c).norm() - g.rod_length[i]));
+      }
+      Vector3 q;
+      ASSERT_EQ(inverseKinematics(g, p, q), nullptr) << "mode " << a << " of u = " << u.transpose();
+      if (u.isZero()) {
+        // The symmetric layout at u = 0 has modes where a leg's two rods fit two crank angles, and
+        // IKM returns either: its answer must close the rods too.
+        EXPECT_LT(rodLengthErrors(g, q, p).cwiseAbs().maxCoeff(), 1e-12);
+      } else {
+        e_ik = std::max(e_ik, maxAbs(q - u));
+      }
+      for (std::size_t b = 0; b < a; ++b) {
+        gap = std::min(gap, std::max(maxAbs(p.R - modes[b].R), maxAbs(p.e - modes[b].e) / 0.1));
+      }
+      const bool in_fine = std::any_of(fine.begin(), fine.end(), [&](const AnklePose& f) {
+        return maxAbs(f.R - p.R) < 1e-8 && maxAbs(f.e - p.e) < 1e-9;
+      });
+      EXPECT_TRUE(in_fine);
+    }
+    EXPECT_LT(e_ik, 1e-10);
+    EXPECT_LT(e_rod, 1e-12);
+    EXPECT_GT(gap, 1e-6);
+    std::printf(
+        "[ ankle ] u = (%+.3f %+.3f %+.3f): %zu modes (12^3 grid, %.0f ms; 20^3: %zu), IKM - u %.1e rad, "
+        "rod errors %.1e m, closest pair %.2e\n",
+        u[0], u[1], u[2], modes.size(), ms, fine.size(), e_ik, e_rod, gap);
+  }
+}
+
+TEST(ActiveAnkleKinematics, NoAssemblyModeWhenTheRodsAreTooShort) {
+  ActiveAnkleGeometry g = book();
+  g.rod_length.fill(10 * kMm);  // the EE points are 50-70 mm apart, the crank points of two legs > 100 mm
+  EXPECT_TRUE(forwardKinematicsAll(g, Vector3::Zero(), AnklePose()).empty());
+  EXPECT_TRUE(forwardKinematicsAll(book(), Vector3(std::nan(""), 0, 0), AnklePose()).empty());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -450,6 +518,63 @@ TEST(ActiveAnkleModule, HybridDynamicsRoundTrip) {
   EXPECT_LT(e, 1e-9);
   EXPECT_LT(et, 1e-10);
   std::printf("[ ankle ] ID -> FD: max |dydd| = %.2e; tau_u vs NUMERICAL: %.2e (relative)\n", e, et);
+}
+
+// The platform pose of a state, read from the chain (tx, ty, tz, rx, ry, rz about the base axes
+// in this model): R = R_x R_y R_z.
+AnklePose chainPose(const ModuleState& s) {
+  AnklePose p;
+  p.e = s.q.segment<3>(3);
+  p.R = (Eigen::AngleAxisd(s.q[6], Vector3::UnitX()) * Eigen::AngleAxisd(s.q[7], Vector3::UnitY()) *
+         Eigen::AngleAxisd(s.q[8], Vector3::UnitZ()))
+            .toRotationMatrix();
+  return p;
+}
+
+TEST(ActiveAnkleModule, AssemblyModesAndModeSelection) {
+  const auto a = makeAnkle();
+  ASSERT_EQ(a->spec().spanning_tree[3], "ee_tx");
+  ASSERT_EQ(a->spec().spanning_tree[8], "ee_rz");
+  ModuleState s = a->createState();
+  std::mt19937 rng(31);
+  for (int it = 0; it < 5; ++it) {
+    const Vector3 u = randomCranks(rng, 20 * kDeg);
+    a->independentFromActuated(u, s);
+    const std::vector<VectorX> ys = a->assemblyModes(u);
+    ASSERT_EQ(ys.size(), 1U);
+    EXPECT_EQ(ys[0], VectorX(u));
+    const std::vector<AnklePose> poses = a->platformPoses(u);
+    ASSERT_GE(poses.size(), 2U);
+    const AnklePose now = chainPose(s);
+    EXPECT_LT(maxAbs(poses[0].R - now.R), 1e-10);
+    EXPECT_LT(maxAbs(poses[0].e - now.e), 1e-12);
+    // Every mode the URDF limits allow can be selected, and the state then is in that mode, and
+    // stays in it for a nearby u (continuity).
+    int selected = 0;
+    for (const AnklePose& p : poses) {
+      ModuleState t = a->createState();
+      try {
+        a->closureFrom(p, u, Vector3::Zero(), t);
+      } catch (const NumericalError&) {
+        // A mode beyond the URDF limits: the state and its warm start are as they were.
+        EXPECT_TRUE(t.q.isZero());
+        a->closure(u, Vector3::Zero(), t);
+        EXPECT_LT(maxAbs(chainPose(t).R - poses[0].R), 1e-10);
+        continue;
+      }
+      ++selected;
+      EXPECT_LT(maxAbs(chainPose(t).R - p.R), 1e-10);
+      EXPECT_LT(maxAbs(chainPose(t).e - p.e), 1e-12);
+      const Vector3 du(1e-3, -1e-3, 2e-3);
+      a->closure(u + du, Vector3::Zero(), t);
+      EXPECT_LT(maxAbs(chainPose(t).R - p.R), 1e-2);
+    }
+    EXPECT_GE(selected, 1);
+    std::printf("[ ankle ] u = (%+.3f %+.3f %+.3f): %zu platform poses, %d within the URDF limits\n", u[0], u[1], u[2],
+                poses.size(), selected);
+  }
+  EXPECT_THROW((void)a->assemblyModes(Vector3(0, 0, std::nan(""))), NumericalError);
+  EXPECT_TRUE(a->assemblyModes(Vector3(3, 3, 3)).empty());
 }
 
 }  // namespace

@@ -29,6 +29,11 @@ namespace spindle {
 /// follow from the 6×6 rod-constraint Jacobian in (ω, ė) and its 6×3 part in q̇ (fixed-size LU),
 /// then the chain and U rates in closed form. u → y is the identity; rotativeInverse() is the
 /// book's RIKM, the crank angles for a commanded orientation.
+///
+/// Assembly modes: since y = u, assemblyModes(u) is the one y = u (if the loops close there within
+/// the URDF limits in some mode); the assembly modes proper are the platform poses for one u, which
+/// platformPoses() enumerates (multi-start Newton, see active_ankle::forwardKinematicsAll) and
+/// closureFrom() selects. closure() follows the mode continuous with the previous state.
 class ActiveAnkleModule final : public Submechanism {
  public:
   /// Loads spec.file_path (the module URDF or a spanning tree containing the module);
@@ -42,6 +47,19 @@ class ActiveAnkleModule final : public Submechanism {
   void closure(ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const override;
   /// y = u (the cranks are the actuators), then closure(u, 0).
   void independentFromActuated(ConstVectorRef u, ModuleState& s) const override;
+  /// The one y = u if the loops close there in some assembly mode with every joint inside its URDF
+  /// limits, empty otherwise. Throws NumericalError naming the module unless u has 3 finite entries.
+  std::vector<VectorX> assemblyModes(ConstVectorRef u) const override;
+
+  /// Every assembly mode for crank angles y [rad]: all the real platform poses found from a
+  /// `grid`³ seed grid (active_ankle::forwardKinematicsAll; completeness rests on the seeding),
+  /// joint limits not applied, the one nearest the reference pose (q = 0) first; empty if the rods
+  /// cannot hold the platform at all. Throws NumericalError naming the module for a non-finite y.
+  std::vector<AnklePose> platformPoses(const Vector3& y, int grid = 12) const;
+  /// closure(y, ẏ) in the assembly mode of `start` (e.g. one of platformPoses(y)): Newton starts
+  /// from it, and later closures follow that mode. Throws as closure() does (e.g. a mode beyond
+  /// the URDF limits), leaving the state as it was.
+  void closureFrom(const AnklePose& start, ConstVectorRef y, ConstVectorRef yd, ModuleState& s) const;
 
   /// The mechanism's geometry in the module's base frame, as read from the URDF.
   const ActiveAnkleGeometry& geometry() const { return geometry_; }

@@ -11,6 +11,7 @@
 /// fail return nullptr on success and otherwise a static string saying why; they allocate nothing.
 
 #include <array>
+#include <vector>
 
 #include "spindle/spatial/types.hpp"
 
@@ -95,6 +96,16 @@ const char* rotativeInverseKinematics(const ActiveAnkleGeometry& g, const Matrix
 /// six rod equations (5.3) by Newton's method in (ω, ė) from `pose` (the previous solution),
 /// overwritten with the result. Fails on a singular constraint Jacobian or without convergence.
 const char* forwardKinematics(const ActiveAnkleGeometry& g, const Vector3& q, AnklePose& pose, int max_iterations = 30);
+
+/// Every assembly mode: all the real platform poses found for crank angles q [rad] (no joint
+/// limits), sorted by their distance ‖R − R_ref‖_F + ‖e − e_ref‖ / l from `reference`; empty if
+/// none is found. The rod equations have no elimination in the book, so this is forwardKinematics
+/// from every cell centre of a `grid`³ grid of XYZ Euler angles on (−π, π]³ (R = R_x R_y R_z), e
+/// seeded by TFKM* with either root at that orientation, roots merged within 1e-8 (R entries, e / l).
+/// Completeness rests on the seeding (no bound on the Newton basins): the default 12³ grid finds the
+/// same modes as 20³ on the module's tests.
+std::vector<AnklePose> forwardKinematicsAll(const ActiveAnkleGeometry& g, const Vector3& q, const AnklePose& reference,
+                                            int grid = 12);
 
 /// The rod constraints φ_i = ½(‖e_i − c_i‖² − l_i²) differentiated: φ̇ = J_x (ω, ė) + J_q q̇, with
 /// ω the platform's angular velocity and ė the velocity of its origin (base frame).
