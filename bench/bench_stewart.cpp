@@ -1,7 +1,8 @@
 // Timing of the Stewart–Gough platforms' loop closure (models/spindle/stewart, 6-UPS, and
 // models/spindle/stewart_rus, 6-RUS): γ, G and g per call, the analytical module against its
 // NUMERICAL twin (spherical cut joints), and the 6-UPS forward map u → y (Newton on the
-// closed-form IK).
+// closed-form IK), and assemblyModes (every assembly mode by polynomial continuation, 4096
+// paths) of both modules.
 //
 //   build/dev/bench/bench_stewart [--benchmark_repetitions=5 --benchmark_report_aggregates_only=true]
 //
@@ -19,6 +20,7 @@
 #include "spindle/io/submechanism_file.hpp"
 #include "spindle/submechanisms/numerical.hpp"
 #include "spindle/submechanisms/registry.hpp"
+#include "spindle/submechanisms/rus6.hpp"
 #include "spindle/submechanisms/ups6.hpp"
 
 namespace {
@@ -94,6 +96,22 @@ void forwardMap(benchmark::State& state, bool analytical) {
   }
 }
 
+void assemblyModes(benchmark::State& state, const Submechanism& mod, const VectorX& u) {
+  for (auto _ : state) {
+    std::vector<VectorX> modes = mod.assemblyModes(u);
+    benchmark::DoNotOptimize(modes.data());
+  }
+}
+
+void BM_StewartAssemblyModes(benchmark::State& s) {
+  const auto& ups = dynamic_cast<const Ups6Module&>(*module(true));
+  assemblyModes(s, ups, ups.actuated(randomPoses()[0]));
+}
+void BM_Stewart6RusAssemblyModes(benchmark::State& s) {
+  const auto& rus = dynamic_cast<const Rus6Module&>(*rusModule(true));
+  assemblyModes(s, rus, rus.actuated(randomPoses()[0]));
+}
+
 void BM_StewartClosure_Analytical_Random(benchmark::State& s) { closure(s, *module(true), false); }
 void BM_StewartClosure_Numerical_Random(benchmark::State& s) { closure(s, *module(false), false); }
 void BM_StewartClosure_Analytical_Tracking(benchmark::State& s) { closure(s, *module(true), true); }
@@ -113,5 +131,7 @@ BENCHMARK(BM_Stewart6RusClosure_Analytical_Random);
 BENCHMARK(BM_Stewart6RusClosure_Numerical_Random);
 BENCHMARK(BM_StewartForwardMap_Analytical_Tracking);
 BENCHMARK(BM_StewartForwardMap_Numerical_Tracking);
+BENCHMARK(BM_StewartAssemblyModes)->Unit(benchmark::kSecond)->Iterations(2);
+BENCHMARK(BM_Stewart6RusAssemblyModes)->Unit(benchmark::kSecond)->Iterations(2);
 
 BENCHMARK_MAIN();

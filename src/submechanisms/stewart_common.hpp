@@ -4,10 +4,16 @@
 // Newton forward map in six dimensions and the NUMERICAL fallback with spherical cuts.
 
 #include "module_geometry.hpp"
+#include "stewart_modes.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <complex>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -173,6 +179,74 @@ const char* dampedNewton6(Evaluate&& evaluate, const Vector6& u, Vector6& y, int
   }
   if (!(res <= tolerance)) return "Newton's method did not converge (u is outside the workspace?)";
   return nullptr;
+}
+
+/// The chain coordinates y of a platform pose: Newton on the pose error twist from y = 0, the
+/// revolute coordinates wrapped to (−π, π]; nullptr or why it failed.
+inline const char* chainCoordinates(const PlatformChain& chain, const SE3& target, double length_scale, Vector6& y) {
+  y.setZero();
+  constexpr int kIterations = 60;
+  constexpr double kMaxStep = 0.5;  // [rad, m] per step, so that Newton stays on one Euler branch
+  for (int it = 0; it < kIterations; ++it) {
+    const PlatformPose P = platformPoseOf(chain, y);
+    const Eigen::AngleAxisd turn(Matrix3(target.R * P.T.R.transpose()));
+    const Vector3 w = turn.angle() * turn.axis();
+    const Vector3 dp = target.p - P.T.p;
+    if (w.norm() < 1e-14 && dp.norm() < 1e-14 * length_scale) {
+      for (const PlatformJoint& c : chain) {
+        if (!c.prismatic) y[c.yi] = std::remainder(y[c.yi], 2.0 * std::numbers::pi);
+      }
+      return nullptr;
+    }
+    Matrix6 S;
+    for (std::size_t k = 0; k < chain.size(); ++k) S.col(chain[k].yi) = P.S[k].toVector();
+    Vector6 xi;
+    xi << w, dp - w.cross(P.T.p);  // the error as a spatial twist (ω, velocity at the base origin)
+    const Eigen::PartialPivLU<Matrix6> lu(S);
+    if (!(lu.rcond() > 1e-12)) return "the platform chain is singular at this pose";
+    Vector6 step = lu.solve(xi);
+    const double biggest = step.cwiseAbs().maxCoeff();
+    if (biggest > kMaxStep) step *= kMaxStep / biggest;
+    y += step;
+  }
+  return "Newton's method on the platform chain did not converge";
+}
+
+/// Every real assembly of `legs` (stewartAssemblies) as platform poses, the one nearest
+/// `reference` first.
+inline std::vector<SE3> platformAssemblies(const StewartLegs& legs, const SE3& reference, double length_scale) {
+  // Any fixed γ off a measure-zero set works; a fixed one makes the result reproducible.
+  const std::complex<double> gamma(0.6129, -0.7902);
+  std::vector<SE3> out;
+  for (const StewartPose& P : stewartAssemblies(legs, gamma)) out.emplace_back(P.R, P.p);
+  const auto distance = [&](const SE3& T) {
+    return (T.R - reference.R).norm() + (T.p - reference.p).norm() / length_scale;
+  };
+  std::sort(out.begin(), out.end(), [&](const SE3& a, const SE3& b) { return distance(a) < distance(b); });
+  return out;
+}
+
+/// The y of each pose inside the workspace, nearest y = 0 first: the chain inverted, then Newton
+/// on the IK (`solve_forward(u, y)`), which must stay in the pose's mode. `evaluate(y, u, A)` and
+/// `pose_of(y)` as in the modules.
+template <typename Evaluate, typename SolveForward, typename PoseOf>
+std::vector<VectorX> modesInWorkspace(const PlatformChain& chain, const std::vector<SE3>& poses, const Vector6& u,
+                                      double length_scale, Evaluate&& evaluate, SolveForward&& solve_forward,
+                                      PoseOf&& pose_of) {
+  std::vector<VectorX> out;
+  for (const SE3& T : poses) {
+    Vector6 y;
+    Vector6 uy;
+    if (chainCoordinates(chain, T, length_scale, y) || evaluate(y, uy)) continue;  // outside the workspace
+    if (solve_forward(u, y)) continue;
+    const SE3 Ty = pose_of(y);
+    if ((Ty.R - T.R).cwiseAbs().maxCoeff() > 1e-8 || (Ty.p - T.p).cwiseAbs().maxCoeff() > 1e-8 * length_scale) {
+      continue;
+    }
+    out.emplace_back(y);
+  }
+  std::sort(out.begin(), out.end(), [](const VectorX& a, const VectorX& b) { return a.norm() < b.norm(); });
+  return out;
 }
 
 /// The module as NUMERICAL: a spherical cut joint at each rod end (`rod_end_links[i]`, the link

@@ -164,6 +164,28 @@ const char* Ups6Module::solveForward(const Vector6& u, Vector6& y) const {
       options_.max_iterations, options_.tolerance);
 }
 
+std::vector<SE3> Ups6Module::platformPoses(const Vector6& u) const {
+  if (!u.allFinite()) fail("platformPoses needs finite rod strokes");
+  detail::StewartLegs legs;
+  for (int i = 0; i < kLegs; ++i) {
+    const Leg& leg = legs_[static_cast<std::size_t>(i)];
+    legs.a[i] = leg.b;
+    legs.b[i] = leg.p;
+    legs.length[i] = (leg.o + u[i] * leg.a).norm();
+  }
+  return detail::platformAssemblies(legs, platformPose(Vector6::Zero()), length_scale_);
+}
+
+std::vector<VectorX> Ups6Module::assemblyModes(ConstVectorRef u) const {
+  if (u.size() != 6 || !u.allFinite()) fail("assemblyModes needs 6 finite rod strokes");
+  const Vector6 u6 = u;
+  return detail::modesInWorkspace(
+      chain_, platformPoses(u6), u6, length_scale_,
+      [this](const Vector6& y, Vector6& uy) { return evaluateActuators(y, uy, nullptr); },
+      [this](const Vector6& uu, Vector6& y) { return solveForward(uu, y); },
+      [this](const Vector6& y) { return pose(y).T; });
+}
+
 ModuleState Ups6Module::createState() const {
   ModuleState s = Submechanism::createState();
   const Vector6 zero = Vector6::Zero();

@@ -4,6 +4,7 @@
 // whole model through HybridModel.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -271,3 +272,54 @@ TEST(Rus6Hybrid, LoadsAndRoundTripsTheDynamics) {
 }
 
 }  // namespace
+
+// Every assembly mode in the workspace (polynomial continuation between the crank ends and the
+// platform points), checked against the IK, the rod lengths with the crank ends rotated here, and
+// multi-start Newton (the module's own forward map from random warm starts).
+TEST(Rus6Module, AssemblyModesByContinuation) {
+  const auto rus = makeRus(moduleOf("stewart_6rus.yml"));
+  std::mt19937 rng(23);
+  const Vector6 y0 = randomPose(rng);
+  const Vector6 u = rus->actuated(y0);
+  const std::vector<VectorX> modes = rus->assemblyModes(u);
+  ASSERT_FALSE(modes.empty());
+  EXPECT_LT((modes[0] - y0).cwiseAbs().maxCoeff(), 1e-9);
+  double e_u = 0.0;
+  double e_len = 0.0;
+  for (std::size_t a = 0; a < modes.size(); ++a) {
+    const Vector6 y = modes[a];
+    e_u = std::max(e_u, (rus->actuated(y) - u).cwiseAbs().maxCoeff());
+    const SE3 T = rus->platformPose(y);
+    for (int i = 0; i < 6; ++i) {
+      const Rus6Module::Leg& leg = rus->leg(i);
+      const Vector3 c = leg.a + leg.R0 * (Eigen::AngleAxisd(u[i], leg.a0) * leg.X1.p);
+      e_len = std::max(e_len, std::abs((T.act(leg.p) - c).norm() - leg.o.norm()));
+    }
+    for (std::size_t b = 0; b < a; ++b) EXPECT_GT((modes[b] - modes[a]).cwiseAbs().maxCoeff(), 1e-6);
+  }
+  EXPECT_LT(e_u, 1e-10);
+  EXPECT_LT(e_len, 1e-12);
+  ModuleState s = rus->createState();
+  int converged = 0;
+  int missed = 0;
+  for (int it = 0; it < 300; ++it) {
+    s.y = 4.0 * randomPose(rng);
+    try {
+      rus->independentFromActuated(u, s);
+    } catch (const NumericalError&) {
+      continue;
+    }
+    ++converged;
+    const SE3 Ts = rus->platformPose(s.y);
+    const bool known = std::any_of(modes.begin(), modes.end(), [&](const VectorX& y) {
+      const SE3 T = rus->platformPose(y);
+      return (T.R - Ts.R).cwiseAbs().maxCoeff() < 1e-8 && (T.p - Ts.p).cwiseAbs().maxCoeff() < 1e-9;
+    });
+    if (!known) ++missed;
+  }
+  EXPECT_EQ(missed, 0);
+  std::printf(
+      "[ 6-RUS ] %zu assembly modes in the workspace; IK - u %.1e rad, rod lengths %.1e m; multi-start "
+      "Newton: %d converged, %d not found\n",
+      modes.size(), e_u, e_len, converged, missed);
+}

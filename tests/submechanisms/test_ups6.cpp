@@ -6,6 +6,7 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -402,3 +403,84 @@ TEST(Ups6Hybrid, LoadsAndRoundTripsTheDynamics) {
 }
 
 }  // namespace
+
+namespace {
+
+bool containsPose(const std::vector<SE3>& set, const SE3& T, double tol) {
+  return std::any_of(set.begin(), set.end(), [&](const SE3& o) {
+    return (o.R - T.R).cwiseAbs().maxCoeff() < tol && (o.p - T.p).cwiseAbs().maxCoeff() < tol;
+  });
+}
+
+}  // namespace
+
+// Every assembly mode by polynomial continuation, checked against multi-start Newton (the module's
+// own forward map from random warm starts), the IK, and the mirror symmetry of the planar base and
+// platform (both joint circles in their frames' z = 0 planes).
+TEST(Ups6Module, AssemblyModesByContinuation) {
+  const auto m = makeUps(moduleOf("stewart_6ups.yml"));
+  std::mt19937 rng(17);
+  const Vector6 y0 = randomPose(rng);
+  const Vector6 u = m->actuated(y0);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<SE3> poses = m->platformPoses(u);
+  const double s_poses = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::vector<VectorX> modes = m->assemblyModes(u);
+  ASSERT_FALSE(modes.empty());
+  // The physical pose is found, first.
+  EXPECT_LT(maxAbs(modes[0] - y0), 1e-9);
+  EXPECT_TRUE(containsPose(poses, m->platformPose(y0), 1e-9));
+  double e_u = 0.0;
+  double e_len = 0.0;
+  for (std::size_t a = 0; a < modes.size(); ++a) {
+    const Vector6 y = modes[a];
+    e_u = std::max(e_u, maxAbs(m->actuated(y) - u));
+    EXPECT_TRUE(containsPose(poses, m->platformPose(y), 1e-9));
+    for (std::size_t b = 0; b < a; ++b) EXPECT_GT(maxAbs(modes[b] - modes[a]), 1e-6);
+  }
+  for (const SE3& T : poses) {
+    for (int i = 0; i < 6; ++i) {
+      const Ups6Module::Leg& leg = m->leg(i);
+      e_len = std::max(e_len, std::abs((T.act(leg.p) - leg.b).norm() - (leg.o + u[i] * leg.a).norm()));
+    }
+    EXPECT_LT(maxAbs(T.R.transpose() * T.R - Matrix3::Identity()), 1e-12);
+    EXPECT_GT(T.R.determinant(), 0.0);
+  }
+  EXPECT_LT(e_u, 1e-10);
+  EXPECT_LT(e_len, 1e-12);
+  // Mirror pairs through the base plane z = 0: R' = M R M, p' = M p.
+  const Matrix3 M = Vector3(1, 1, -1).asDiagonal();
+  for (int i = 0; i < 6; ++i) {
+    ASSERT_LT(std::abs(m->leg(i).b.z()), 1e-12);
+    ASSERT_LT(std::abs(m->leg(i).p.z()), 1e-12);
+  }
+  int below = 0;
+  for (const SE3& T : poses) {
+    EXPECT_TRUE(containsPose(poses, SE3(M * T.R * M, M * T.p), 1e-9));
+    below += T.p.z() < 0.0 ? 1 : 0;
+  }
+  EXPECT_EQ(2 * below, static_cast<int>(poses.size()));
+  // Independent: the forward map (damped Newton on the IK) from random warm starts.
+  ModuleState s = m->createState();
+  int converged = 0;
+  int missed = 0;
+  for (int it = 0; it < 300; ++it) {
+    s.y = randomPose(rng, 6.0);
+    try {
+      m->independentFromActuated(u, s);
+    } catch (const NumericalError&) {
+      continue;
+    }
+    ++converged;
+    const bool known = std::any_of(modes.begin(), modes.end(), [&](const VectorX& y) {
+      return maxAbs(m->platformPose(y).R - m->platformPose(s.y).R) < 1e-8 &&
+             maxAbs(m->platformPose(y).p - m->platformPose(s.y).p) < 1e-9;
+    });
+    if (!known) ++missed;
+  }
+  EXPECT_EQ(missed, 0);
+  std::printf(
+      "[ 6-UPS ] %zu real assemblies (%d below the base), %zu in the workspace; continuation %.1f s; "
+      "IK - u %.1e m, leg lengths %.1e m; multi-start Newton: %d converged, %d not found\n",
+      poses.size(), below, modes.size(), s_poses, e_u, e_len, converged, missed);
+}

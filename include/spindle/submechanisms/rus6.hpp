@@ -41,6 +41,8 @@ struct Rus6Options {
 ///
 /// Forward kinematics u → y: Newton on the IK from the previous y (s.y), damped near the
 /// workspace edge; only the assembly mode continuous with the previous configuration is returned.
+/// For given crank angles the crank ends are fixed points, so platformPoses(u) is the 6-UPS's
+/// continuation between them and the platform points, and assemblyModes(u) those in the workspace.
 class Rus6Module final : public Submechanism {
  public:
   /// One R-U-S leg, resolved from the URDF at q = 0.
@@ -97,6 +99,15 @@ class Rus6Module final : public Submechanism {
   double inverseConditionNumber(const Vector6& y) const;
   /// The platform pose T(y) in the base frame.
   SE3 platformPose(const Vector6& y) const;
+  /// Every real assembly for crank angles u [rad]: the platform poses whose crank end to platform
+  /// point distances are the rod lengths, joint limits not applied, the one nearest the reference
+  /// pose first. Total-degree polynomial continuation (4096 paths; seconds), as
+  /// Ups6Module::platformPoses; empty if none. Throws NumericalError for a non-finite u.
+  std::vector<SE3> platformPoses(const Vector6& u) const;
+  /// Every assembly mode inside the workspace: the y of each of platformPoses(u) whose joints are
+  /// within the URDF limits (the platform chain inverted by Newton, then Newton on the IK), nearest
+  /// y = 0 first; empty if none.
+  std::vector<VectorX> assemblyModes(ConstVectorRef u) const override;
 
   /// Leg i (0..5: the leg of spec.active[i]).
   const Leg& leg(int i) const { return legs_[static_cast<std::size_t>(i)]; }

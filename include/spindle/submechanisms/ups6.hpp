@@ -42,7 +42,8 @@ struct Ups6Options {
 ///
 /// Forward kinematics u → y: Newton on the IK from the previous y (s.y), damped near the
 /// workspace edge. A Stewart platform has up to 40 assembly modes for one u; only the one
-/// continuous with the previous configuration is returned.
+/// continuous with the previous configuration is returned; platformPoses(u) finds all of them
+/// (polynomial continuation) and assemblyModes(u) those inside the workspace.
 class Ups6Module final : public Submechanism {
  public:
   /// One U-P-S leg, resolved from the URDF at q = 0.
@@ -100,6 +101,16 @@ class Ups6Module final : public Submechanism {
   double inverseConditionNumber(const Vector6& y) const;
   /// The platform pose T(y) in the base frame.
   SE3 platformPose(const Vector6& y) const;
+  /// Every real assembly for rod strokes u [m]: the platform poses whose U centre to platform
+  /// point distances are the rod lengths of u, joint limits not applied, the one nearest the
+  /// reference pose first (mirror images through a planar base included). Found by total-degree
+  /// polynomial continuation on 12 quadratics in (p, R) (4096 paths; seconds, not for a control
+  /// loop), polished by real Newton; empty if none. Throws NumericalError for a non-finite u.
+  std::vector<SE3> platformPoses(const Vector6& u) const;
+  /// Every assembly mode inside the workspace: the y of each of platformPoses(u) whose joints are
+  /// within the URDF limits (the platform chain inverted by Newton, then Newton on the IK), nearest
+  /// y = 0 first; empty if none.
+  std::vector<VectorX> assemblyModes(ConstVectorRef u) const override;
 
   /// Leg i (0..5: the leg of spec.active[i]).
   const Leg& leg(int i) const { return legs_[static_cast<std::size_t>(i)]; }
