@@ -9,9 +9,9 @@
 // fixed random complex number (the gamma trick: for all but finitely many γ every isolated root of
 // F is the end of some path, and no path meets a singularity for t < 1). Each path is tracked in
 // complex arithmetic (RK4 predictor, Newton corrector, adaptive step, a step rejected whose
-// correction is large); paths whose norm exceeds kDiverged go to infinity and are dropped. Endpoints with an imaginary part below
-// kReal are polished by real Newton on F; those with det R = −1 (the mirror images, RᵀR = I has
-// both components) are no assemblies and dropped.
+// correction is large); paths whose norm exceeds kDiverged go to infinity and are dropped.
+// Endpoints with an imaginary part below kReal are polished by real Newton on F; those with
+// det R = −1 (the mirror images, RᵀR = I has both components) are no assemblies and dropped.
 //
 // Completeness is that of path tracking: a path that jumps to another path loses a root. The
 // callers check it against multi-start Newton.

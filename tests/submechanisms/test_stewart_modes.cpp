@@ -1,7 +1,7 @@
 // Every assembly mode of a Stewart–Gough platform by total-degree polynomial continuation
 // (src/submechanisms/stewart_modes.hpp), checked against an independent multi-start Newton on the
 // six leg equations in (rotation, position), the leg lengths, and the mirror symmetry of a planar
-// base and platform.
+// base and platform; and, the other way round, the ACTIVE ANKLE's seed-grid enumeration against it.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -11,6 +11,7 @@
 #include <random>
 
 #include "../../src/submechanisms/stewart_modes.hpp"
+#include "spindle/submechanisms/active_ankle_kinematics.hpp"
 
 using spindle::detail::StewartLegs;
 using spindle::detail::StewartPose;
@@ -111,4 +112,30 @@ TEST(StewartModes, ContinuationFindsEveryAssembly) {
   }
   EXPECT_EQ(missed, 0);
   std::printf("[ stewart ] multi-start Newton: %d converged, %d not in the continuation set\n", found, missed);
+}
+
+// The ACTIVE ANKLE's rod equations are a Stewart–Gough forward kinematics between the crank points
+// (fixed for given cranks) and the EE points: the continuation checks the completeness of its
+// seed-grid enumeration (active_ankle::forwardKinematicsAll).
+TEST(StewartModes, ActiveAnkleSeedGridFindsEveryContinuationRoot) {
+  const spindle::ActiveAnkleGeometry g = spindle::ActiveAnkleGeometry::book(0.035, 0.035, 0.1);
+  const spindle::Vector3 u = spindle::Vector3(5, 10, 15) * kPi / 180.0;
+  const std::array<spindle::Vector3, 6> c = spindle::active_ankle::crankPoints(g, u);
+  StewartLegs legs;
+  for (int i = 0; i < 6; ++i) {
+    legs.a[i] = c[i];
+    legs.b[i] = g.ee_point[i];
+    legs.length[i] = g.rod_length[i];
+  }
+  const std::vector<StewartPose> roots = spindle::detail::stewartAssemblies(legs, {0.6, 0.8});
+  const std::vector<spindle::AnklePose> grid = spindle::active_ankle::forwardKinematicsAll(g, u, spindle::AnklePose());
+  EXPECT_EQ(roots.size(), grid.size());
+  for (const spindle::AnklePose& p : grid) {
+    StewartPose P;
+    P.R = p.R;
+    P.p = p.e;
+    EXPECT_TRUE(contains(roots, P, 1e-9));
+  }
+  std::printf("[ stewart ] ACTIVE ANKLE at (5, 10, 15) deg: %zu roots by continuation, %zu by the 12^3 seed grid\n",
+              roots.size(), grid.size());
 }

@@ -102,8 +102,8 @@ const char* forwardKinematics(const ActiveAnkleGeometry& g, const Vector3& q, An
 /// none is found. The rod equations have no elimination in the book, so this is forwardKinematics
 /// from every cell centre of a `grid`³ grid of XYZ Euler angles on (−π, π]³ (R = R_x R_y R_z), e
 /// seeded by TFKM* with either root at that orientation, roots merged within 1e-8 (R entries, e / l).
-/// Completeness rests on the seeding (no bound on the Newton basins): the default 12³ grid finds the
-/// same modes as 20³ on the module's tests.
+/// Completeness rests on the seeding (no bound on the Newton basins): on the tests the default 12³
+/// grid finds the same modes as 20³, and at (5°, 10°, 15°) the same 16 as polynomial continuation.
 std::vector<AnklePose> forwardKinematicsAll(const ActiveAnkleGeometry& g, const Vector3& q, const AnklePose& reference,
                                             int grid = 12);
 
