@@ -86,6 +86,7 @@ TEST_P(BookModel, InverseThenForwardDynamicsRoundTrip) {
 INSTANTIATE_TEST_SUITE_P(Chapter4, BookModel,
                          ::testing::Values("ankle_2sprr1u_table_4_1", "torso_2spu1u_table_4_4",
                                            "ankle_2spu1u_table_4_6"));
+INSTANTIATE_TEST_SUITE_P(Chapter20, BookModel, ::testing::Values("rcm_2ups1u_table_20_4"));
 
 TEST(BookModels, TwoUpsOneULoadsAsTheSpuModule) {
   // 2UPS-1U (book ch. 20) and 2-SPU+1U differ in which end of each rod has the spherical joint;
