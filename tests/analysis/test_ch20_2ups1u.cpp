@@ -60,8 +60,8 @@ TEST(Chapter20Mechanism, LegLengthsAndDexterityAtThePrintedPoses) {
     double alpha, beta, rho1, rho2, kappa;
   };
   // ch11-20 §9.2 (derived from the book's rounded design, four decimals).
-  const Pose poses[] = {{0.0, 0.0, 3.0689, 3.1839, 0.9790}, {0.3, -0.4, 2.9980, 3.8426, 0.7905},
-                        {0.6, 0.6, 2.0097, 3.0327, 0.5585}};
+  const Pose poses[] = {
+      {0.0, 0.0, 3.0689, 3.1839, 0.9790}, {0.3, -0.4, 2.9980, 3.8426, 0.7905}, {0.6, 0.6, 2.0097, 3.0327, 0.5585}};
   for (const Pose& p : poses) {
     const Eigen::Vector2d rho = legLengths(hm, hd, p.alpha, p.beta);
     EXPECT_NEAR(rho[0], p.rho1, 5e-5) << p.alpha << ", " << p.beta;
@@ -101,9 +101,9 @@ TEST(Chapter20Mechanism, DexterityOverTheUnitDisk) {
   }
   const double mean = sum / count;
   const double stddev = std::sqrt(std::max(0.0, sum2 / count - mean * mean));
-  EXPECT_EQ(sign_changes, 0);  // no actuation singularity inside the disk
-  EXPECT_NEAR(mean, 0.79, 0.005);   // the book, two digits
-  EXPECT_NEAR(mean, 0.786, 5e-4);   // the spec notes' 0.02 grid, three digits
+  EXPECT_EQ(sign_changes, 0);      // no actuation singularity inside the disk
+  EXPECT_NEAR(mean, 0.79, 0.005);  // the book, two digits
+  EXPECT_NEAR(mean, 0.786, 5e-4);  // the spec notes' 0.02 grid, three digits
   EXPECT_NEAR(hi, 1.0, 0.002);
   EXPECT_NEAR(lo, 0.318, 0.005);
   EXPECT_NEAR(at_lo[0], 0.86, 0.03);
