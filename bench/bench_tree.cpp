@@ -17,6 +17,7 @@
 #include "spindle/algorithms/crba.hpp"
 #include "spindle/algorithms/jacobian.hpp"
 #include "spindle/algorithms/kinematics.hpp"
+#include "spindle/algorithms/mass_matrix_and_rnea.hpp"
 #include "spindle/algorithms/rnea.hpp"
 #include "spindle/io/urdf.hpp"
 
@@ -109,6 +110,16 @@ void BM_CRBA(benchmark::State& state, Case* c) {
   }
 }
 
+// M and τ from one set of placements, against BM_CRBA + BM_RNEA.
+void BM_CRBA_RNEA(benchmark::State& state, Case* c) {
+  for (auto _ : state) {
+    massMatrixAndRnea(c->model, *c->data, c->q, c->v, c->a);
+    benchmark::DoNotOptimize(c->data->M.data());
+    benchmark::DoNotOptimize(c->data->tau.data());
+    benchmark::ClobberMemory();
+  }
+}
+
 void BM_ABA(benchmark::State& state, Case* c) {
   for (auto _ : state) {
     const VectorX& ddq = aba(c->model, *c->data, c->q, c->v, c->tau);
@@ -145,13 +156,9 @@ int main(int argc, char** argv) {
   loadCases();
   using Fn = void (*)(benchmark::State&, Case*);
   const std::pair<const char*, Fn> benches[] = {
-      {"BM_FK_q", BM_FK_q},
-      {"BM_FK_qva", BM_FK_qva},
-      {"BM_RNEA", BM_RNEA},
-      {"BM_CRBA", BM_CRBA},
-      {"BM_ABA", BM_ABA},
-      {"BM_Jacobian", BM_Jacobian},
-      {"BM_FK_Jacobian", BM_FK_Jacobian},
+      {"BM_FK_q", BM_FK_q},         {"BM_FK_qva", BM_FK_qva},           {"BM_RNEA", BM_RNEA},
+      {"BM_CRBA", BM_CRBA},         {"BM_CRBA_RNEA", BM_CRBA_RNEA},     {"BM_ABA", BM_ABA},
+      {"BM_Jacobian", BM_Jacobian}, {"BM_FK_Jacobian", BM_FK_Jacobian},
   };
   for (const auto& [bname, fn] : benches)
     for (const auto& c : cases())

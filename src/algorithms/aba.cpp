@@ -39,6 +39,7 @@ Matrix6 freeFlyerColumns(const std::vector<Vector6>& Sw, int iv) {
 const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef tau,
                    const ExternalForces* f_ext) {
   std::vector<Vector6>& Sw = data.S_world;
+  detail::revoluteSinCos(model, data, q);
   data.v_world[0].setZero();
   for (int i = 1; i < model.nbodies; ++i) {
     const int p = model.parent[i];

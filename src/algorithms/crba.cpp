@@ -1,84 +1,16 @@
 #include "spindle/algorithms/crba.hpp"
 
-#include "joint_calc.hpp"
+#include "crba_steps.hpp"
 
 namespace spindle {
-
-namespace {
-
-/// Up to this size the lower triangle is written together with the upper one: M (18 KB) stays in
-/// the L1 cache, and the strided stores cost less than a second pass. Larger matrices are mirrored
-/// afterwards (measured on the 38- and 83-DOF RH5 trees, docs/benchmarks.md).
-constexpr int kMirrorInLoopMaxNv = 48;
-
-/// World-frame placements, composite inertias (initialised to each body's own) and subspaces.
-void placeBodies(const Model& model, Data& data, ConstVectorRef q) {
-  for (int i = 1; i < model.nbodies; ++i) {
-    detail::jointPlacement(model, data, i, q);
-    const SE3& oMi = data.oMi[i] = data.oMi[model.parent[i]] * data.X_parent[i];
-    data.Ycrb[i] = model.inertia[i].transformedBy(oMi);
-    detail::worldSubspace(model, data, i, oMi);
-  }
-}
-
-/// Column c (a coordinate of joint i): rows of joint i up to the diagonal, then of every ancestor.
-inline void fillColumn(const Model& model, Data& data, int i, int c, bool mirror_in_loop) {
-  const std::vector<Vector6>& Sw = data.S_world;
-  const Inertia& Y = data.Ycrb[i];
-  const Vector3& h = Y.firstMoment();
-  // Wrench needed to accelerate the composite body i along this column (world frame).
-  const Vector3 sw = Sw[c].head<3>();
-  const Vector3 sv = Sw[c].tail<3>();
-  // Kept as two 3-vectors: assembling a Vector6 from them stalls on store forwarding.
-  const Vector3 fn = Y.inertiaOrigin() * sw + h.cross(sv);
-  const Vector3 ff = Y.mass() * sv - h.cross(sw);
-  MatrixX& M = data.M;
-  int row_begin = model.idx_v[i];
-  int row_end = c + 1;
-  for (int j = i; j > 0;) {
-    for (int r = row_begin; r < row_end; ++r) {
-      M(r, c) = fn.dot(Sw[r].head<3>()) + ff.dot(Sw[r].tail<3>());
-      if (mirror_in_loop) {
-        M(c, r) = M(r, c);
-      }
-    }
-    j = model.parent[j];
-    row_begin = model.idx_v[j];
-    row_end = row_begin + model.joint_nv[j];
-  }
-}
-
-void mirrorUpperToLower(MatrixX& M) {
-  for (int c = 0; c < M.cols(); ++c) {
-    for (int r = c + 1; r < M.rows(); ++r) {
-      M(r, c) = M(c, r);
-    }
-  }
-}
-
-}  // namespace
 
 // The composite inertias and the motion subspaces are expressed in the world frame (as Pinocchio
 // does): an entry M(r, c) is then one dot product Sᵣᵀ (Y_i S_c) for every ancestor row r, where the
 // body-frame recursion of the book carries the force through each ancestor's placement first. The
 // world-frame composite inertia of a parent is the plain sum of its children's.
 const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
-  placeBodies(model, data, q);
-  const bool mirror_in_loop = model.nv <= kMirrorInLoopMaxNv;
-  for (int i = model.nbodies - 1; i >= 1; --i) {
-    const int iv = model.idx_v[i];
-    for (int c = iv; c < iv + model.joint_nv[i]; ++c) {
-      fillColumn(model, data, i, c, mirror_in_loop);
-    }
-    const int p = model.parent[i];
-    if (p > 0) {
-      data.Ycrb[p] += data.Ycrb[i];
-    }
-  }
-  if (!mirror_in_loop) {
-    mirrorUpperToLower(data.M);
-  }
-  data.M.diagonal() += model.armature;
+  detail::placeBodies(model, data, q);
+  detail::fillColumns(model, data);
   return data.M;
 }
 

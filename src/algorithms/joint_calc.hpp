@@ -4,14 +4,23 @@
 
 #include <cmath>
 
+#include "../spatial/sin_cos.hpp"
 #include "spindle/model/data.hpp"
 
 namespace spindle::detail {
 
-/// Rotation about a unit axis by angle q (Rodrigues).
-inline Matrix3 axisRotation(const Vector3& a, double q) {
-  const double s = std::sin(q);
-  const double c = std::cos(q);
+/// sin and cos of every revolute joint's angle into data.sin_q/cos_q, which jointPlacement
+/// reads: every algorithm calls this once before its joint loop. A pass of its own lets the
+/// independent evaluations overlap, where one per joint inside the loop would wait on each.
+template <typename QVec>
+inline void revoluteSinCos(const Model& model, Data& data, const QVec& q) {
+  for (int i = 1; i < model.nbodies; ++i) {
+    if (model.joint_type[i] == JointType::Revolute) sinCos(q[model.idx_q[i]], data.sin_q[i], data.cos_q[i]);
+  }
+}
+
+/// Rotation about a unit axis by the angle whose sine and cosine are s and c (Rodrigues).
+inline Matrix3 axisRotation(const Vector3& a, double s, double c) {
   const double t = 1.0 - c;
   Matrix3 R;
   R << c + t * a.x() * a.x(), t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),
@@ -28,7 +37,8 @@ inline int coordinateAxis(const Vector3& a) {
   return -1;
 }
 
-/// ᵖT_i(q) of body i into data.X_parent[i], and its 1-DOF motion subspace into data.S[i].
+/// ᵖT_i(q) of body i into data.X_parent[i], and its 1-DOF motion subspace into data.S[i]; a
+/// revolute joint's angle enters through data.sin_q/cos_q (revoluteSinCos of the same q).
 template <typename QVec>
 inline void jointPlacement(const Model& model, Data& data, int i, const QVec& q) {
   const SE3& P = model.joint_placement[i];
@@ -40,15 +50,15 @@ inline void jointPlacement(const Model& model, Data& data, int i, const QVec& q)
       const int k = coordinateAxis(a);
       if (k >= 0) {
         // Most URDF axes are ±x, ±y or ±z: the rotation only mixes the other two columns of P.R.
-        const double s = a[k] * std::sin(q[iq]);
-        const double c = std::cos(q[iq]);
+        const double s = a[k] * data.sin_q[i];
+        const double c = data.cos_q[i];
         const int k1 = (k + 1) % 3;
         const int k2 = (k + 2) % 3;
         X.R.col(k1) = c * P.R.col(k1) + s * P.R.col(k2);
         X.R.col(k2) = c * P.R.col(k2) - s * P.R.col(k1);
         X.R.col(k) = P.R.col(k);
       } else {
-        X.R.noalias() = P.R * axisRotation(a, q[iq]);
+        X.R.noalias() = P.R * axisRotation(a, data.sin_q[i], data.cos_q[i]);
       }
       X.p = P.p;
       data.S[i] = Motion(a, Vector3::Zero());

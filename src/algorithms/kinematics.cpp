@@ -5,6 +5,7 @@
 namespace spindle {
 
 void forwardKinematics(const Model& model, Data& data, ConstVectorRef q) {
+  detail::revoluteSinCos(model, data, q);
   for (int i = 1; i < model.nbodies; ++i) {
     detail::jointPlacement(model, data, i, q);
     data.oMi[i] = data.oMi[model.parent[i]] * data.X_parent[i];
@@ -12,6 +13,7 @@ void forwardKinematics(const Model& model, Data& data, ConstVectorRef q) {
 }
 
 void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) {
+  detail::revoluteSinCos(model, data, q);
   for (int i = 1; i < model.nbodies; ++i) {
     const int p = model.parent[i];
     detail::jointPlacement(model, data, i, q);
@@ -21,6 +23,7 @@ void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVe
 }
 
 void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a) {
+  detail::revoluteSinCos(model, data, q);
   for (int i = 1; i < model.nbodies; ++i) {
     const int p = model.parent[i];
     detail::jointPlacement(model, data, i, q);
@@ -32,6 +35,7 @@ void forwardKinematics(const Model& model, Data& data, ConstVectorRef q, ConstVe
 }
 
 void forwardKinematicsBias(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) {
+  detail::revoluteSinCos(model, data, q);
   for (int i = 1; i < model.nbodies; ++i) {
     const int p = model.parent[i];
     detail::jointPlacement(model, data, i, q);

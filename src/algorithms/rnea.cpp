@@ -10,6 +10,7 @@ template <bool with_v, bool with_a, typename Out>
 void rneaPasses(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a,
                 const ExternalForces* f_ext, Out& out) {
   // Gravity enters as an upward acceleration of the world (book: V̇_base = −g).
+  detail::revoluteSinCos(model, data, q);
   data.v[0] = Motion::Zero();
   data.a_g[0] = Motion(Vector3::Zero(), -model.gravity);
   for (int i = 1; i < model.nbodies; ++i) {

@@ -9,6 +9,7 @@
 #include "spindle/algorithms/center_of_mass.hpp"
 #include "spindle/algorithms/crba.hpp"
 #include "spindle/algorithms/jacobian.hpp"
+#include "spindle/algorithms/mass_matrix_and_rnea.hpp"
 #include "spindle/error.hpp"
 
 namespace spindle {
@@ -146,11 +147,10 @@ void solveForwardDynamics(const HybridModel& model, HybridData& data, ConstVecto
                           data.qd.segment(model.v_offset[i], mod.n()));
     data.qdd.segment(model.v_offset[i], mod.n()) = data.modules[i].g;  // q̈ at ÿ = 0
   }
-  crba(model.tree, data.tree, data.q);
+  // M, and the RNEA at ÿ = 0, which gives C q̇ + g(q) + M g − Jᵀ W_ext, from one set of placements.
+  massMatrixAndRnea(model.tree, data.tree, data.q, data.qd, data.qdd, f_ext);
   assembleHy(model, data);
-  // RNEA at ÿ = 0 gives C q̇ + g(q) + M g − Jᵀ W_ext in one pass.
-  data.tmp_n = rnea(model.tree, data.tree, data.q, data.qd, data.qdd, f_ext);
-  projectToIndependent(model, data, data.tmp_n, data.bias_y);
+  projectToIndependent(model, data, data.tree.tau, data.bias_y);
   data.Hy_llt.compute(data.Hy);
   if (data.Hy_llt.info() != Eigen::Success) {
     throw NumericalError(model.submechanism_file, "forward dynamics",

@@ -76,6 +76,7 @@ void firstPass(const HybridModel& model, HybridData& data, bool dynamic, const E
   const Model& t = model.tree;
   Data& d = data.tree;
   EmbeddingWorkspace& ws = data.embedding;
+  detail::revoluteSinCos(t, d, data.q);
   for (int i = 1; i < t.nbodies; ++i) {
     detail::jointPlacement(t, d, i, data.q);
     d.IA[i] = t.inertia[i].matrix();

@@ -24,7 +24,6 @@ HybridData::HybridData(const HybridModel& model)
       bias_y(VectorX::Zero(model.m)),
       Hy_llt(model.m),
       rhs(VectorX::Zero(model.m)),
-      tmp_n(VectorX::Zero(model.n())),
       tmp_p(VectorX::Zero(model.p)),
       W1(MatrixX::Zero(std::max(model.m, 6), model.m)),
       W2(MatrixX::Zero(std::max(model.m, 6), model.m)) {

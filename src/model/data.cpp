@@ -5,6 +5,8 @@ namespace spindle {
 Data::Data(const Model& model)
     : X_parent(model.nbodies),
       oMi(model.nbodies),
+      sin_q(model.nbodies, 0.0),
+      cos_q(model.nbodies, 1.0),
       v(model.nbodies),
       a(model.nbodies),
       a_g(model.nbodies),
@@ -19,6 +21,9 @@ Data::Data(const Model& model)
       ddq(VectorX::Zero(model.nv)),
       Ycrb(model.nbodies),
       S_world(model.nv, Vector6::Zero()),
+      ov(model.nbodies),
+      oa(model.nbodies),
+      of(model.nbodies),
       IA(model.nbodies, Matrix6::Zero()),
       pA(model.nbodies, Vector6::Zero()),
       v_world(model.nbodies, Vector6::Zero()),

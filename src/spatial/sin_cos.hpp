@@ -2,8 +2,9 @@
 // sin x and cos x of one angle together, inline, for the closed-form loop closures (the lambda's
 // crank, the ankle's roll and pitch). glibc's sincos costs about 11–13 ns a call on the benchmark
 // machine, most of it saving and restoring the rounding mode; this one about 5 ns in throughput.
-// The tree algorithms keep std::sin/std::cos: inlined into their joint loop this code made the
-// ABA 15 % slower (measured A/B, interleaved), while the RNEA gained 2 %.
+// The tree algorithms call it in a separate pass over the revolute joints before their joint
+// loop (joint_calc.hpp): inlined into the joint loop itself it made the ABA 15 % slower (measured
+// A/B, interleaved), while the pass makes the RNEA 10–13 % faster and leaves the ABA unchanged.
 //
 // Reduction: x = k π/2 + r, |r| ≤ π/4 (plus rounding), with π/2 split into three parts: the first
 // two have 33 significant bits, so k·P1 and k·P2 are exact for |k| < 2²⁰, and x − k·P1 is exact

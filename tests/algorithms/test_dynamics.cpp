@@ -1,6 +1,7 @@
 // Dynamics cross-checked by independent routes, on every tree model:
-// CRBA + nonlinear effects = RNEA, CRBA columns = RNEA with unit accelerations, ABA = CRBA solve,
-// external wrenches = Jacobian transpose, and energy balance along a simulated motion.
+// CRBA + nonlinear effects = RNEA, the one-pass mass matrix and world-frame RNEA = CRBA and RNEA, CRBA columns = RNEA
+// with unit accelerations, ABA = CRBA solve, external wrenches = Jacobian transpose, and energy balance along a
+// simulated motion.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -9,6 +10,7 @@
 #include "spindle/algorithms/crba.hpp"
 #include "spindle/algorithms/energy.hpp"
 #include "spindle/algorithms/jacobian.hpp"
+#include "spindle/algorithms/mass_matrix_and_rnea.hpp"
 #include "spindle/algorithms/rnea.hpp"
 #include "test_models.hpp"
 
@@ -57,6 +59,26 @@ TEST_P(TreeDynamics, MassMatrixTimesAccelerationPlusBiasIsRnea) {
     EXPECT_LT(relErr(M * a + nle, tau), kTol) << nm().name;
     EXPECT_LT(relErr(M, M.transpose()), 1e-14);
     EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatrixX>(M).eigenvalues().minCoeff(), 0.0) << nm().name;
+  }
+}
+
+// The world-frame recursion of massMatrixAndRnea against the body-frame RNEA (no placement is shared:
+// each computes its own), with external wrenches, and its M against crba's.
+TEST_P(TreeDynamics, OnePassMassMatrixAndRneaEqualCrbaAndRnea) {
+  const Model& m = nm().model;
+  Data d(m), d_ref(m);
+  std::mt19937 rng(22);
+  for (int trial = 0; trial < 5; ++trial) {
+    const VectorX q = randomConfiguration(m, rng);
+    const VectorX v = randomVector(m.nv, rng), a = randomVector(m.nv, rng);
+    const ExternalForces f = randomWrenches(m, rng);
+    for (const ExternalForces* fe : {static_cast<const ExternalForces*>(nullptr), &f}) {
+      massMatrixAndRnea(m, d, q, v, a, fe);
+      const VectorX tau = rnea(m, d_ref, q, v, a, fe);
+      const MatrixX M = crba(m, d_ref, q);
+      EXPECT_LT(relErr(d.tau, tau), 1e-12) << nm().name << (fe ? " with wrenches" : "");
+      EXPECT_LT(relErr(d.M, M), 1e-14) << nm().name;
+    }
   }
 }
 

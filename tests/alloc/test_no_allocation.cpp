@@ -24,6 +24,7 @@
 #include "spindle/algorithms/energy.hpp"
 #include "spindle/algorithms/jacobian.hpp"
 #include "spindle/algorithms/kinematics.hpp"
+#include "spindle/algorithms/mass_matrix_and_rnea.hpp"
 #include "spindle/algorithms/rnea.hpp"
 #include "spindle/hybrid/algorithms.hpp"
 #include "spindle/hybrid/constraint_embedding.hpp"
@@ -281,6 +282,7 @@ TEST(NoAllocation, Dynamics) {
     expectNoAllocation(name, "nonLinearEffects", [&] { nonLinearEffects(model, d, fx.q, fx.v); });
     expectNoAllocation(name, "generalizedGravity", [&] { generalizedGravity(model, d, fx.q); });
     expectNoAllocation(name, "crba", [&] { crba(model, d, fx.q); });
+    expectNoAllocation(name, "massMatrixAndRnea", [&] { massMatrixAndRnea(model, d, fx.q, fx.v, fx.a, &fx.f_ext); });
     expectNoAllocation(name, "aba", [&] { aba(model, d, fx.q, fx.v, fx.tau); });
     expectNoAllocation(name, "aba with external forces", [&] { aba(model, d, fx.q, fx.v, fx.tau, &fx.f_ext); });
   }

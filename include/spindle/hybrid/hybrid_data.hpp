@@ -54,7 +54,6 @@ struct HybridData {
   VectorX bias_y;              ///< Gᵀ (C q̇ + g_grav + M g) (m)
   Eigen::LLT<MatrixX> Hy_llt;  ///< Cholesky factor of Hy (forward dynamics)
   VectorX rhs;                 ///< m
-  VectorX tmp_n;               ///< n
   VectorX tmp_p;               ///< p
   ///@{
   MatrixX W1, W2;  ///< max(m, 6) × m workspaces for block solves

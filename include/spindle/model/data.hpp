@@ -20,6 +20,8 @@ struct Data {
 
   std::vector<SE3> X_parent;  ///< ᵖT_i(q)
   std::vector<SE3> oMi;       ///< ⁰T_i(q)
+  std::vector<double> sin_q;  ///< sin q_i of each revolute joint i (set with X_parent)
+  std::vector<double> cos_q;  ///< cos q_i of each revolute joint i
   std::vector<Motion> v;      ///< body twist of body i [rad/s, m/s]
   std::vector<Motion> a;      ///< body acceleration (without gravity) [rad/s², m/s²]
   std::vector<Motion> a_g;    ///< body acceleration with the gravity offset (RNEA), in body i
@@ -37,6 +39,9 @@ struct Data {
   // CRBA workspace
   std::vector<Inertia> Ycrb;     ///< composite rigid-body inertia of the subtree of body i, in the world frame
   std::vector<Vector6> S_world;  ///< motion-subspace column of each velocity coordinate in the world frame, (ω, v)
+  std::vector<Motion> ov;        ///< massMatrixAndRnea(): twist of body i in the world frame
+  std::vector<Motion> oa;        ///< massMatrixAndRnea(): acceleration of body i with the gravity offset, world frame
+  std::vector<Force> of;         ///< massMatrixAndRnea(): wrench transmitted by joint i, world frame
 
   // ABA workspace. The tree ABA works in the world frame; the constraint-embedding ABA
   // (hybrid/constraint_embedding.hpp) uses IA, pA, D_inv, u and Dinv_ff in body frames.
