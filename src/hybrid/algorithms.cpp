@@ -4,6 +4,7 @@
 #include <string>
 
 #include "close_loops.hpp"
+#include "small_cholesky.hpp"
 #include "small_inverse.hpp"
 #include "small_products.hpp"
 #include "spindle/algorithms/center_of_mass.hpp"
@@ -128,11 +129,16 @@ void assembleHy(const HybridModel& model, HybridData& data) {
   for (int j = 0; j < model.moduleCount(); ++j) {
     detail::multiplyColumnBlock(M, model.v_offset[j], data.modules[j].G, data.MG, model.yd_offset[j]);
   }
+  // The lower triangle (rows from the column's module on), mirrored: H_y is symmetric.
   for (Eigen::Index c = 0; c < model.m; ++c) {
     for (int i = 0; i < model.moduleCount(); ++i) {
       const MatrixX& G = data.modules[i].G;
       for (Eigen::Index k = 0; k < G.cols(); ++k) {
-        data.Hy(model.yd_offset[i] + k, c) = detail::columnDot(G, k, data.MG, model.v_offset[i], c);
+        const Eigen::Index r = model.yd_offset[i] + k;
+        if (r < c) continue;
+        const double h = detail::columnDot(G, k, data.MG, model.v_offset[i], c);
+        data.Hy(r, c) = h;
+        data.Hy(c, r) = h;
       }
     }
   }
@@ -151,13 +157,12 @@ void solveForwardDynamics(const HybridModel& model, HybridData& data, ConstVecto
   massMatrixAndRnea(model.tree, data.tree, data.q, data.qd, data.qdd, f_ext);
   assembleHy(model, data);
   projectToIndependent(model, data, data.tree.tau, data.bias_y);
-  data.Hy_llt.compute(data.Hy);
-  if (data.Hy_llt.info() != Eigen::Success) {
+  if (!detail::choleskyFactor(data.Hy, data.Hy_factor)) {
     throw NumericalError(model.submechanism_file, "forward dynamics",
                          "the independent-joint mass matrix GᵀMG is not positive definite");
   }
   data.rhs = data.tau_y - data.bias_y;
-  data.Hy_llt.solveInPlace(data.rhs);
+  detail::choleskySolveInPlace(data.Hy_factor, data.rhs);
   propagate(model, data, data.rhs);
 }
 

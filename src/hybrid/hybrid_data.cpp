@@ -22,7 +22,7 @@ HybridData::HybridData(const HybridModel& model)
       Hu(MatrixX::Zero(model.m, model.m)),
       MG(MatrixX::Zero(model.n(), model.m)),
       bias_y(VectorX::Zero(model.m)),
-      Hy_llt(model.m),
+      Hy_factor(MatrixX::Zero(model.m, model.m)),
       rhs(VectorX::Zero(model.m)),
       tmp_p(VectorX::Zero(model.p)),
       W1(MatrixX::Zero(std::max(model.m, 6), model.m)),

@@ -2,7 +2,6 @@
 /// @file hybrid_data.hpp
 /// @brief The preallocated workspace of the hybrid algorithms (one per thread).
 
-#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <memory>
 #include <vector>
@@ -48,13 +47,13 @@ struct HybridData {
   VectorX tau_y;  ///< independent-joint forces (m) [N m, N]
   VectorX tau_u;  ///< actuator forces (p) [N, N m]
 
-  MatrixX Hy;                  ///< Gᵀ M G (m×m)
-  MatrixX Hu;                  ///< actuation-space inertia (m×m; the free-flyer block stays in base coordinates)
-  MatrixX MG;                  ///< M G workspace (n×m)
-  VectorX bias_y;              ///< Gᵀ (C q̇ + g_grav + M g) (m)
-  Eigen::LLT<MatrixX> Hy_llt;  ///< Cholesky factor of Hy (forward dynamics)
-  VectorX rhs;                 ///< m
-  VectorX tmp_p;               ///< p
+  MatrixX Hy;         ///< Gᵀ M G (m×m)
+  MatrixX Hu;         ///< actuation-space inertia (m×m; the free-flyer block stays in base coordinates)
+  MatrixX MG;         ///< M G workspace (n×m)
+  VectorX bias_y;     ///< Gᵀ (C q̇ + g_grav + M g) (m)
+  MatrixX Hy_factor;  ///< Cholesky factor L of Hy = L Lᵀ in the lower triangle (forward dynamics)
+  VectorX rhs;        ///< m
+  VectorX tmp_p;      ///< p
   ///@{
   MatrixX W1, W2;  ///< max(m, 6) × m workspaces for block solves
   ///@}
