@@ -2,6 +2,7 @@
 
 #include "module_geometry.hpp"
 #include "newton3.hpp"
+#include "rus_leg.hpp"
 #include "stewart_common.hpp"
 
 #include <Eigen/LU>
@@ -21,36 +22,18 @@ namespace {
 
 using detail::indexOf;
 using detail::moduleLabel;
-using detail::pointAcceleration;
-using detail::pointAlong;
-using detail::pointVelocity;
 using detail::revoluteTwist;
 using detail::rotation;
 using detail::str;
-using detail::withinLimits;
 
 constexpr int kLegs = 3;
-constexpr double kPi = std::numbers::pi;
 constexpr int kJoints = 3 + 3 * kLegs;  // the central chain and R_i, U_i1, U_i2 per leg
 using VectorQ = Eigen::Matrix<double, kJoints, 1>;
 using MatrixG = Eigen::Matrix<double, kJoints, 3>;
-
-// Below this [× length scale] a distance has collapsed: singular configuration or workspace edge.
-constexpr double kCollapseTolerance = 1e-9;
 // Two roots of the forward map are one assembly mode if their platform rotations agree to this.
 constexpr double kSameOrientation = 1e-8;
 // Newton steps from a seed of the assembly-mode search (coarse seeds need more than a warm start).
 constexpr int kSeedIterations = 60;
-
-struct LegRoles {
-  int crank = -1, u1 = -1, u2 = -1, end = -1;  // `end`: the rod-end frame (index into Model::frames)
-};
-
-double wrapAngle(double x) {
-  if (x > kPi) return x - 2.0 * kPi;
-  if (x <= -kPi) return x + 2.0 * kPi;
-  return x;
-}
 
 std::string vec3(const Vector3& x) { return "(" + str(x[0]) + ", " + str(x[1]) + ", " + str(x[2]) + ")"; }
 
@@ -61,15 +44,6 @@ std::string vec3(const Vector3& x) { return "(" + str(x[0]) + ", " + str(x[1]) +
 struct Rus3Module::Pose {
   SE3 T;
   std::array<Motion, 3> S;
-};
-
-// One leg for a platform pose (base frame).
-struct Rus3Module::LegState {
-  Vector3 k;  // rod end = platform point
-  Vector3 c;  // crank end (U centre)
-  double th = 0.0, u1 = 0.0, u2 = 0.0;
-  Vector3 w0, w1, w2;  // crank and U axes
-  Matrix3 Jinv;        // of J = [w0 × (k − a), w1 × (k − c), w2 × (k − c)]
 };
 
 Rus3Module::Pose Rus3Module::pose(const Vector3& y) const {
@@ -88,64 +62,10 @@ SE3 Rus3Module::platformPose(const Vector3& y) const {
   return pose(y).T;
 }
 
-const char* Rus3Module::solveLeg(const Leg& leg, const Pose& P, LegState& l) const {
-  const double tiny = kCollapseTolerance * length_scale_;
-  l.k = P.T.act(leg.p);
-  // The crank end c(θ) on the sphere ‖k − c‖ = L about the platform point, in the crank joint
-  // frame: P cos θ + Q sin θ = R.
-  const Vector3 d = leg.R0.transpose() * (l.k - leg.a);
-  const Vector3& c0 = leg.X1.p;
-  const Vector3 c_par = leg.a0.dot(c0) * leg.a0;
-  const Vector3 c_perp = c0 - c_par;
-  const double Pc = d.dot(c_perp);
-  const double Qc = d.dot(leg.a0.cross(c_perp));
-  const double Rc = 0.5 * (d.squaredNorm() + c0.squaredNorm() - leg.o.squaredNorm()) - d.dot(c_par);
-  const double rho = std::hypot(Pc, Qc);
-  if (!(rho > tiny * tiny)) return "the platform point is on the crank axis";
-  const double ratio = Rc / rho;
-  if (!(std::abs(ratio) <= 1.0)) return "the rod cannot reach the platform point from the crank";
-  l.th = wrapAngle(std::atan2(Qc, Pc) + leg.crank_branch * std::acos(ratio));
-  const Matrix3 R_c = leg.R0 * rotation(leg.a0, l.th);
-  l.w0 = leg.R0 * leg.a0;
-  l.c = leg.a + R_c * c0;
-  const Matrix3 R1 = R_c * leg.X1.R;
-  const Vector3 rod = l.k - l.c;
-  const Vector3 a2 = leg.R12 * leg.a2;
-  if (!pointAlong(leg.a1, a2, leg.R12 * leg.o, R1.transpose() * rod, leg.u_branch, l.u1, l.u2)) {
-    return "the U joint cannot point the rod at the platform point";
-  }
-  l.w1 = R1 * leg.a1;
-  l.w2 = R1 * rotation(leg.a1, l.u1) * a2;
-  Matrix3 J;
-  J << l.w0.cross(l.k - leg.a), l.w1.cross(rod), l.w2.cross(rod);
-  const double det = J.determinant();
-  if (!(std::abs(det) > kCollapseTolerance * length_scale_ * length_scale_ * length_scale_)) {
-    return "the leg is singular (crank and rod aligned, or the rod along its first U axis)";
-  }
-  l.Jinv = J.inverse();
-  if (options_.enforce_leg_limits) {
-    if (!withinLimits(leg.lim0, l.th)) return "the crank angle would leave its joint limits";
-    if (!withinLimits(leg.lim1, l.u1) || !withinLimits(leg.lim2, l.u2)) return "a U angle would leave its joint limits";
-  }
-  return nullptr;
-}
-
 const char* Rus3Module::evaluateActuators(const Vector3& y, Vector3& u, Matrix3* A, int* bad_leg) const {
   if (!y.allFinite()) return "y is not finite";
   const Pose P = pose(y);
-  for (int i = 0; i < kLegs; ++i) {
-    LegState l;
-    if (const char* why = solveLeg(legs_[static_cast<std::size_t>(i)], P, l)) {
-      if (bad_leg) *bad_leg = i;
-      return why;
-    }
-    u[i] = l.th;
-    if (!A) continue;
-    for (std::size_t k = 0; k < chain_.size(); ++k) {
-      (*A)(i, chain_[k].yi) = l.Jinv.row(0).dot(pointVelocity(P.S[k], l.k));
-    }
-  }
-  return nullptr;
+  return detail::rusActuators(legs_, chain_, P.T, P.S, length_scale_, options_.enforce_leg_limits, u, A, bad_leg);
 }
 
 void Rus3Module::fail(const std::string& reason) const {
@@ -239,31 +159,11 @@ void Rus3Module::closeAt(const Vector3& y, const Vector3& yd, ModuleState& s) co
 
   for (std::size_t i = 0; i < legs_.size(); ++i) {
     const Leg& leg = legs_[i];
-    LegState l;
-    if (const char* why = solveLeg(leg, P, l)) failAt(y, why, static_cast<int>(i));
-    q[leg.iR] = l.th;
-    q[leg.iU1] = l.u1;
-    q[leg.iU2] = l.u2;
-    for (int j = 0; j < 3; ++j) {
-      const Vector3 x = l.Jinv * pointVelocity(S_y[static_cast<std::size_t>(j)], l.k);
-      G(leg.iR, j) = x[0];
-      G(leg.iU1, j) = x[1];
-      G(leg.iU2, j) = x[2];
+    detail::RusLegState l;
+    if (const char* why = detail::solveRusLeg(leg, P.T, length_scale_, options_.enforce_leg_limits, l)) {
+      failAt(y, why, static_cast<int>(i));
     }
-    // g: k̈ of the rod end (J ẍ + bias) equals the platform point's acceleration at ÿ = 0.
-    const Vector3 v_k = pointVelocity(V_P, l.k);
-    const Vector3 x = l.Jinv * v_k;
-    const Motion xi0 = revoluteTwist(l.w0, leg.a);
-    const Motion xi1 = revoluteTwist(l.w1, l.c);
-    const Motion xi2 = revoluteTwist(l.w2, l.c);
-    const Motion V1 = x[0] * xi0;
-    const Motion V2 = V1 + x[1] * xi1;
-    const Motion V_R = V2 + x[2] * xi2;
-    const Motion bias = x[1] * V1.cross(xi1) + x[2] * V2.cross(xi2);
-    const Vector3 acc = l.Jinv * (pointAcceleration(A_P, V_P, l.k) - pointVelocity(bias, l.k) - V_R.w.cross(v_k));
-    g[leg.iR] = acc[0];
-    g[leg.iU1] = acc[1];
-    g[leg.iU2] = acc[2];
+    detail::rusLegClosure(leg, l, S_y, V_P, A_P, q, G, g);
   }
 
   s.y = y;
@@ -374,100 +274,7 @@ Rus3Module::Rus3Module(const ModuleSpec& spec, const std::string& source_file, c
   base_link_ = model.body_name[base];
   platform_link_ = model.body_name[platform];
 
-  std::vector<LegRoles> chains;
-  for (int b : model.children[base]) {
-    if (b == first || !inModule(b)) continue;
-    LegRoles c;
-    c.crank = b;
-    const std::vector<int> k0 = moduleChildren(b);
-    if (!revolute(b) || k0.size() != 1) {
-      bad("'" + model.joint_name[b] + "' must be a revolute with one child joint (R_i)");
-    }
-    c.u1 = k0[0];
-    const std::vector<int> k1 = moduleChildren(c.u1);
-    if (!revolute(c.u1) || k1.size() != 1) {
-      bad("'" + model.joint_name[c.u1] + "' must be a revolute with one child joint (U_i1)");
-    }
-    c.u2 = k1[0];
-    if (!revolute(c.u2) || !moduleChildren(c.u2).empty()) {
-      bad("'" + model.joint_name[c.u2] + "' must be a revolute ending the leg (U_i2)");
-    }
-    for (std::size_t f = 0; f < model.frames.size(); ++f) {
-      const Frame& fr = model.frames[f];
-      if (fr.body != c.u2 || fr.name == model.body_name[c.u2]) continue;
-      if (c.end >= 0) {
-        bad("the rod link '" + model.body_name[c.u2] + "' must carry exactly one fixed link (the rod end)");
-      }
-      c.end = static_cast<int>(f);
-    }
-    if (c.end < 0) bad("the rod link '" + model.body_name[c.u2] + "' carries no fixed link marking the rod end");
-    chains.push_back(c);
-  }
-  if (chains.size() != kLegs) {
-    bad("the base link '" + base_link_ +
-        "' must carry exactly three legs R_i-U_i1-U_i2 besides the central joint, not " +
-        std::to_string(chains.size()));
-  }
-
-  Data data(model);
-  forwardKinematics(model, data, model.neutral());
-  const SE3 base_inv = data.oMi[base].inverse();
-  for (SE3& T : data.oMi) T = base_inv * T;
-  const SE3 T_p0_inv = data.oMi[platform].inverse();
-  const auto rodEnd = [&](const LegRoles& c) {
-    return (data.oMi[c.u2] * model.frames[static_cast<std::size_t>(c.end)].placement).p;
-  };
-
-  length_scale_ = 0.0;
-  for (const LegRoles& c : chains) length_scale_ = std::max(length_scale_, (rodEnd(c) - data.oMi[c.crank].p).norm());
-  if (!(length_scale_ > 0.0)) bad("the legs have zero length at q = 0");
-
-  for (std::size_t i = 0; i < legs_.size(); ++i) {
-    const std::string& crank = spec.active[i];
-    const int r = model.jointIndex(crank);
-    const auto chain = std::find_if(chains.begin(), chains.end(), [&](const LegRoles& c) { return c.crank == r; });
-    if (chain == chains.end()) bad("active joint '" + crank + "' is not the crank of a leg");
-    Leg& leg = legs_[i];
-    const int u1 = chain->u1;
-    const int u2 = chain->u2;
-    leg.iR = coord(r);
-    leg.iU1 = coord(u1);
-    leg.iU2 = coord(u2);
-    leg.lim0 = model.limits[r];
-    leg.lim1 = model.limits[u1];
-    leg.lim2 = model.limits[u2];
-    const SE3& X0 = model.joint_placement[r];
-    const SE3& X12 = model.joint_placement[u2];
-    if (X12.p.norm() > kCollapseTolerance * length_scale_) {
-      misfit("'" + model.joint_name[u1] + "' and '" + model.joint_name[u2] + "' do not share their origin (" +
-             str(X12.p.norm()) + " m apart): no universal joint at the crank end");
-    }
-    leg.a = X0.p;
-    leg.R0 = X0.R;
-    leg.a0 = model.axis[r];
-    leg.X1 = model.joint_placement[u1];
-    leg.a1 = model.axis[u1];
-    leg.R12 = X12.R;
-    leg.a2 = model.axis[u2];
-    if (leg.a1.cross(leg.R12 * leg.a2).norm() < 1e-6) {
-      misfit("'" + model.joint_name[u1] + "' and '" + model.joint_name[u2] + "' have parallel axes");
-    }
-    leg.o = model.frames[static_cast<std::size_t>(chain->end)].placement.p;
-    if (!(leg.o.norm() > kCollapseTolerance * length_scale_)) bad("the rod of crank '" + crank + "' has zero length");
-    // The rod end at q = 0 is a point of the platform.
-    leg.p = T_p0_inv.act(rodEnd(*chain));
-    // The crank branch: of θ = atan2(Q, P) ± acos(R/ρ) the one that is 0 at q = 0.
-    const Vector3 d = leg.R0.transpose() * (rodEnd(*chain) - leg.a);
-    const Vector3 c_perp = leg.X1.p - leg.a0.dot(leg.X1.p) * leg.a0;
-    const double phase = std::atan2(d.dot(leg.a0.cross(c_perp)), d.dot(c_perp));
-    if (std::abs(phase) < 1e-6) misfit("the crank '" + crank + "' is singular at q = 0 (crank and rod aligned)");
-    leg.crank_branch = phase > 0.0 ? -1.0 : 1.0;
-    const Vector3 l0 = leg.R12 * leg.o;
-    const Vector3 w = leg.a1.cross(leg.R12 * leg.a2);
-    const double side = w.dot(l0) / (w.norm() * l0.norm());
-    if (std::abs(side) < 1e-6) misfit("the U joint of crank '" + crank + "' is singular at q = 0");
-    leg.u_branch = side > 0.0 ? 1.0 : -1.0;
-  }
+  length_scale_ = detail::readRusLegs(model, spec, base, first, platform, legs_, "central joint", bad, misfit);
 
   // The chain must turn the platform in three independent directions at q = 0.
   const Pose P0 = pose(Vector3::Zero());
@@ -497,36 +304,11 @@ Rus3Module::Rus3Module(const ModuleSpec& spec, const std::string& source_file, c
   }
 }
 
-namespace {
-
-// The module as NUMERICAL: the rod end of leg i is the link fixed to U_i2 (R_i → U_i1 → U_i2).
-SubmechanismPtr numericalRus3(const ModuleSpec& spec, const std::string& source_file, const std::string& why) {
-  const Model model = loadUrdf(spec.file_path);
-  const auto moduleChild = [&](int body) {
-    for (int k : model.children[body]) {
-      if (indexOf(spec.spanning_tree, model.joint_name[k]) >= 0) return k;
-    }
-    return -1;
-  };
-  std::vector<std::string> rod_ends;
-  for (const std::string& a : spec.active) {
-    const int u2 = moduleChild(moduleChild(model.jointIndex(a)));
-    std::string end;
-    for (const Frame& fr : model.frames) {
-      if (u2 > 0 && fr.body == u2 && fr.name != model.body_name[u2]) end = fr.name;
-    }
-    rod_ends.push_back(end);
-  }
-  return detail::numericalStewart(spec, source_file, model, rod_ends, why);
-}
-
-}  // namespace
-
 SubmechanismPtr createRus3Module(const ModuleSpec& spec, const std::string& source_file) {
   try {
     return std::make_shared<Rus3Module>(spec, source_file);
   } catch (const Rus3Module::NotClosedForm& e) {
-    return numericalRus3(spec, source_file, e.reason());
+    return detail::numericalRus(spec, source_file, e.reason());
   }
 }
 
