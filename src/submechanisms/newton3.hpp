@@ -3,6 +3,8 @@
 // their closed-form inverse kinematics, and every assembly mode by Newton from a seed grid over
 // the 3-torus of joint angles. The 3-D counterparts of damped_newton.hpp.
 
+#include "torus_roots3.hpp"
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -53,7 +55,7 @@ const char* dampedNewton3(Evaluate&& evaluate, const Vector3& u, Vector3& y, int
   return nullptr;
 }
 
-/// Every assembly mode of a 3-DOF module: Newton from each point of an n × n × n grid of seeds over
+/// Every assembly mode of a 3-DOF module: Newton from each seed of forEachTorusSeed3 over
 /// (−π, π]³ (`solve_from(y)` runs Newton from y in place, nullptr on convergence), the roots wrapped
 /// to (−π, π]. Two roots are one mode if `same(a, b)` (e.g. the same platform orientation reached
 /// by the two Euler-angle solutions of a revolute chain); of those the one nearer y = 0 is kept.
@@ -62,25 +64,18 @@ const char* dampedNewton3(Evaluate&& evaluate, const Vector3& u, Vector3& y, int
 template <typename SolveFrom, typename Same>
 std::vector<Vector3> modesFromSeedGrid3(SolveFrom&& solve_from, Same&& same, int n) {
   std::vector<Vector3> found;
-  n = std::max(n, 2);
-  constexpr double pi = std::numbers::pi;
-  const double step = 2.0 * pi / n;
-  const auto wrap = [&](double a) { return std::remainder(a, 2.0 * pi); };
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      for (int k = 0; k < n; ++k) {
-        Vector3 y(-pi + (i + 0.5) * step, -pi + (j + 0.5) * step, -pi + (k + 0.5) * step);
-        if (solve_from(y)) continue;
-        y = Vector3(wrap(y[0]), wrap(y[1]), wrap(y[2]));
-        const auto known = std::find_if(found.begin(), found.end(), [&](const Vector3& f) { return same(f, y); });
-        if (known == found.end()) {
-          found.push_back(y);
-        } else if (y.norm() < known->norm()) {
-          *known = y;
-        }
-      }
+  const auto wrap = [](double a) { return std::remainder(a, 2.0 * std::numbers::pi); };
+  forEachTorusSeed3(n, [&](const Vector3& seed) {
+    Vector3 y = seed;
+    if (solve_from(y)) return;
+    y = Vector3(wrap(y[0]), wrap(y[1]), wrap(y[2]));
+    const auto known = std::find_if(found.begin(), found.end(), [&](const Vector3& f) { return same(f, y); });
+    if (known == found.end()) {
+      found.push_back(y);
+    } else if (y.norm() < known->norm()) {
+      *known = y;
     }
-  }
+  });
   std::sort(found.begin(), found.end(), [](const Vector3& a, const Vector3& b) { return a.norm() < b.norm(); });
   return found;
 }

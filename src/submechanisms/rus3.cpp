@@ -9,7 +9,6 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "spindle/algorithms/kinematics.hpp"
 #include "spindle/error.hpp"

@@ -8,7 +8,6 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "spindle/algorithms/kinematics.hpp"
 #include "spindle/error.hpp"
