@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(spindle_test_support STATIC support/test_models.cpp support/hybrid_models.cpp support/module_chains.cpp)
+add_library(spindle_test_support STATIC support/test_models.cpp support/hybrid_models.cpp support/module_chains.cpp
+                                        support/twin_checks.cpp)
 target_include_directories(spindle_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(spindle_test_support PUBLIC spindle GTest::gtest)
 target_compile_definitions(spindle_test_support PUBLIC SPINDLE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"

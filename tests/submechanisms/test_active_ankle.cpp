@@ -13,7 +13,6 @@
 #include <numbers>
 #include <random>
 
-#include "../algorithms/fd.hpp"
 #include "spindle/error.hpp"
 #include "spindle/hybrid/algorithms.hpp"
 #include "spindle/hybrid/hybrid_data.hpp"
@@ -23,6 +22,7 @@
 #include "spindle/submechanisms/numerical.hpp"
 #include "spindle/submechanisms/registry.hpp"
 #include "test_models.hpp"
+#include "twin_checks.hpp"
 
 using namespace spindle;
 using namespace spindle::active_ankle;  // NOLINT(google-build-using-namespace): the book's algorithms
@@ -318,35 +318,12 @@ TEST(ActiveAnkleModule, AgreesWithNumericalSphericalCuts) {
 
 TEST(ActiveAnkleModule, DerivativesMatchFiniteDifferences) {
   const auto a = makeAnkle();
-  ModuleState s = a->createState();
   std::mt19937 rng(9);
-  double eG = 0.0, eg = 0.0;
-  const VectorX zero = VectorX::Zero(3);
-  for (int it = 0; it < 30; ++it) {
-    const Vector3 y = randomCranks(rng, 20 * kDeg);
-    const VectorX yd = test::randomVector(3, rng);
-    a->closure(y, yd, s);
-    const MatrixX G = s.G;
-    const VectorX g = s.g;
-    ModuleState t = a->createState();
-    for (int j = 0; j < 3; ++j) {
-      const VectorX fd = test::centralDifference([&](double h) {
-        Vector3 yh = y;
-        yh[j] += h;
-        a->closure(yh, zero, t);
-        return VectorX(t.q);
-      });
-      eG = std::max(eG, maxAbs(fd - G.col(j)));
-    }
-    const VectorX fd_g = test::centralDifference([&](double h) {
-      a->closure(VectorX(y + h * yd), zero, t);
-      return VectorX(t.G * yd);
-    });
-    eg = std::max(eg, maxAbs(fd_g - g));
-  }
-  EXPECT_LT(eG, 1e-9);
-  EXPECT_LT(eg, 1e-8);
-  std::printf("[ ankle ] vs finite differences: max |dG| = %.2e, |dg| = %.2e\n", eG, eg);
+  const test::DerivativeErrors e = test::compareWithFiniteDifferences(
+      *a, [](std::mt19937& r) { return VectorX(randomCranks(r, 20 * kDeg)); }, 30, rng);
+  EXPECT_LT(e.G, 1e-9);
+  EXPECT_LT(e.g, 1e-8);
+  std::printf("[ ankle ] vs finite differences: max |dG| = %.2e, |dg| = %.2e\n", e.G, e.g);
 }
 
 TEST(ActiveAnkleModule, ForwardMapAndRotativeInverse) {

@@ -12,7 +12,6 @@
 #include <random>
 #include <sstream>
 
-#include "../algorithms/fd.hpp"
 #include "spindle/error.hpp"
 #include "spindle/hybrid/algorithms.hpp"
 #include "spindle/hybrid/hybrid_data.hpp"
@@ -22,6 +21,7 @@
 #include "spindle/submechanisms/registry.hpp"
 #include "spindle/submechanisms/rus3.hpp"
 #include "test_models.hpp"
+#include "twin_checks.hpp"
 
 using namespace spindle;
 
@@ -54,6 +54,13 @@ std::shared_ptr<const Rus3Module> makeRus(const ModuleSpec& spec) {
 Vector3 randomOrientation(std::mt19937& rng, double reach = kReach) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   return Vector3(reach * u(rng), reach * u(rng), reach * u(rng));
+}
+
+VectorX sampleOrientation(std::mt19937& rng) { return randomOrientation(rng); }
+
+test::ActuatorMaps actuatorMaps(const Rus3Module& rus) {
+  return {[&rus](const VectorX& y) { return VectorX(rus.actuated(y)); },
+          [&rus](const VectorX& y) { return MatrixX(rus.actuatorJacobian(y)); }};
 }
 
 TEST(Rus3Module, JointTableAndGeometry) {
@@ -97,82 +104,36 @@ TEST(Rus3Module, AgreesWithTheNumericalTwin) {
   const auto rus = makeRus(moduleOf("rus3_wrist.yml"));
   const NumericalModule numerical(moduleOf("rus3_wrist_numerical.yml"), "rus3_wrist_numerical.yml");
   EXPECT_EQ(numerical.constraintRows(), 9);
-  ModuleState sa = rus->createState();
-  ModuleState sn = numerical.createState();
   std::mt19937 rng(7);
-  double eq = 0.0;
-  double eG = 0.0;
-  double eg = 0.0;
-  for (int it = 0; it < 200; ++it) {
-    const VectorX y = randomOrientation(rng);
-    const VectorX yd = test::randomVector(3, rng);
-    rus->closure(y, yd, sa);
-    numerical.closure(y, yd, sn);
-    eq = std::max(eq, maxAbs(sa.q - sn.q));
-    eG = std::max(eG, maxAbs(sa.G - sn.G));
-    eg = std::max(eg, maxAbs(sa.g - sn.g));
-    EXPECT_LT(maxAbs(numerical.residual(sa.q)), 1e-12);
-  }
-  EXPECT_LT(eq, 1e-10);
-  EXPECT_LT(eG, 1e-10);
-  EXPECT_LT(eg, 1e-10);
-  std::printf("[ 3-RUS ] vs NUMERICAL (200 orientations within ±25°): max |dq| = %.2e, |dG| = %.2e, |dg| = %.2e\n", eq,
-              eG, eg);
+  const test::TwinErrors e = test::compareWithNumericalTwin(*rus, numerical, sampleOrientation, 200, rng);
+  EXPECT_LT(e.residual, 1e-12);
+  EXPECT_LT(e.q, 1e-10);
+  EXPECT_LT(e.G, 1e-10);
+  EXPECT_LT(e.g, 1e-10);
+  std::printf("[ 3-RUS ] vs NUMERICAL (200 orientations within ±25°): max |dq| = %.2e, |dG| = %.2e, |dg| = %.2e\n", e.q,
+              e.G, e.g);
 }
 
 TEST(Rus3Module, DerivativesMatchFiniteDifferences) {
   const auto rus = makeRus(moduleOf("rus3_wrist.yml"));
-  ModuleState s = rus->createState();
-  ModuleState t = rus->createState();
   std::mt19937 rng(11);
-  double eG = 0.0;
-  double eg = 0.0;
-  const VectorX zero = VectorX::Zero(3);
-  for (int it = 0; it < 50; ++it) {
-    const VectorX y = randomOrientation(rng);
-    const VectorX yd = test::randomVector(3, rng);
-    rus->closure(y, yd, s);
-    const MatrixX G = s.G;
-    const VectorX g = s.g;
-    for (int j = 0; j < 3; ++j) {
-      const VectorX fd = test::centralDifference([&](double h) {
-        VectorX yh = y;
-        yh[j] += h;
-        rus->closure(yh, zero, t);
-        return VectorX(t.q);
-      });
-      eG = std::max(eG, maxAbs(fd - G.col(j)));
-    }
-    const VectorX fd_g = test::centralDifference([&](double h) {
-      rus->closure(VectorX(y + h * yd), zero, t);
-      return VectorX(t.G * yd);
-    });
-    eg = std::max(eg, maxAbs(fd_g - g));
-  }
-  EXPECT_LT(eG, 1e-9);
-  EXPECT_LT(eg, 1e-8);
-  std::printf("[ 3-RUS ] vs finite differences: max |dG| = %.2e, |dg| = %.2e\n", eG, eg);
+  const test::DerivativeErrors e = test::compareWithFiniteDifferences(*rus, sampleOrientation, 50, rng);
+  EXPECT_LT(e.G, 1e-9);
+  EXPECT_LT(e.g, 1e-8);
+  std::printf("[ 3-RUS ] vs finite differences: max |dG| = %.2e, |dg| = %.2e\n", e.G, e.g);
 }
 
 TEST(Rus3Module, ForwardMapRoundTrip) {
   const auto rus = makeRus(moduleOf("rus3_wrist.yml"));
-  ModuleState s = rus->createState();
   std::mt19937 rng(17);
-  double ey = 0.0;
-  double eu = 0.0;
-  for (int it = 0; it < 200; ++it) {
-    const Vector3 y = randomOrientation(rng);
-    const Vector3 u = rus->actuated(y);
-    // Warm start a few degrees off, as from the previous control step.
-    rus->closure(VectorX(y + randomOrientation(rng, 5.0 * kDeg)), VectorX::Zero(3), s);
-    rus->independentFromActuated(u, s);
-    ey = std::max(ey, maxAbs(s.y - y));
-    eu = std::max(eu, maxAbs(rus->actuated(s.y) - u));
-    EXPECT_LT(maxAbs(rus->actuatorJacobian(s.y) - s.Gu), 1e-12);
-  }
-  EXPECT_LT(ey, 1e-10);
-  EXPECT_LT(eu, 1e-12);
-  std::printf("[ 3-RUS ] u -> y -> u: max |dy| = %.2e, |du| = %.2e rad\n", ey, eu);
+  // Warm start a few degrees off, as from the previous control step.
+  const test::RoundTripErrors e = test::forwardMapRoundTrips(
+      *rus, actuatorMaps(*rus), sampleOrientation,
+      [](const VectorX& y, std::mt19937& r) { return VectorX(y + randomOrientation(r, 5.0 * kDeg)); }, 200, rng);
+  EXPECT_LT(e.jacobian, 1e-12);
+  EXPECT_LT(e.y, 1e-10);
+  EXPECT_LT(e.u, 1e-12);
+  std::printf("[ 3-RUS ] u -> y -> u: max |dy| = %.2e, |du| = %.2e rad\n", e.y, e.u);
 }
 
 TEST(Rus3Module, ForwardMapFollowsTheBranchOfThePreviousState) {

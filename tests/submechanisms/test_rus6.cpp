@@ -12,7 +12,6 @@
 #include <random>
 #include <sstream>
 
-#include "../algorithms/fd.hpp"
 #include "spindle/error.hpp"
 #include "spindle/hybrid/algorithms.hpp"
 #include "spindle/hybrid/hybrid_data.hpp"
@@ -22,6 +21,7 @@
 #include "spindle/submechanisms/registry.hpp"
 #include "spindle/submechanisms/rus6.hpp"
 #include "test_models.hpp"
+#include "twin_checks.hpp"
 
 using namespace spindle;
 
@@ -53,6 +53,13 @@ Vector6 randomPose(std::mt19937& rng) {
   for (int i = 0; i < 3; ++i) y[i] = 0.02 * u(rng);
   for (int i = 3; i < 6; ++i) y[i] = 10.0 * kDeg * u(rng);
   return y;
+}
+
+VectorX samplePose(std::mt19937& rng) { return randomPose(rng); }
+
+test::ActuatorMaps actuatorMaps(const Rus6Module& m) {
+  return {[&m](const VectorX& y) { return VectorX(m.actuated(y)); },
+          [&m](const VectorX& y) { return MatrixX(m.actuatorJacobian(y)); }};
 }
 
 TEST(Rus6Module, JointTableAndGeometry) {
@@ -91,74 +98,34 @@ TEST(Rus6Module, AgreesWithTheNumericalTwin) {
   const auto rus = makeRus(moduleOf("stewart_6rus.yml"));
   const NumericalModule numerical(moduleOf("stewart_6rus_numerical.yml"), "stewart_6rus_numerical.yml");
   EXPECT_EQ(numerical.constraintRows(), 18);
-  ModuleState sa = rus->createState(), sn = numerical.createState();
   std::mt19937 rng(7);
-  double eq = 0.0, eG = 0.0, eg = 0.0;
-  for (int it = 0; it < 100; ++it) {
-    const VectorX y = randomPose(rng);
-    const VectorX yd = test::randomVector(6, rng);
-    rus->closure(y, yd, sa);
-    numerical.closure(y, yd, sn);
-    eq = std::max(eq, maxAbs(sa.q - sn.q));
-    eG = std::max(eG, maxAbs(sa.G - sn.G));
-    eg = std::max(eg, maxAbs(sa.g - sn.g));
-    EXPECT_LT(maxAbs(numerical.residual(sa.q)), 1e-12);
-  }
-  EXPECT_LT(eq, 1e-10);
-  EXPECT_LT(eG, 1e-10);
-  EXPECT_LT(eg, 1e-10);
-  std::printf("[ 6-RUS ] vs NUMERICAL (100 poses): max |dq| = %.2e, |dG| = %.2e, |dg| = %.2e\n", eq, eG, eg);
+  const test::TwinErrors e = test::compareWithNumericalTwin(*rus, numerical, samplePose, 100, rng);
+  EXPECT_LT(e.residual, 1e-12);
+  EXPECT_LT(e.q, 1e-10);
+  EXPECT_LT(e.G, 1e-10);
+  EXPECT_LT(e.g, 1e-10);
+  std::printf("[ 6-RUS ] vs NUMERICAL (100 poses): max |dq| = %.2e, |dG| = %.2e, |dg| = %.2e\n", e.q, e.G, e.g);
 }
 
 TEST(Rus6Module, DerivativesMatchFiniteDifferences) {
   const auto rus = makeRus(moduleOf("stewart_6rus.yml"));
-  ModuleState s = rus->createState(), t = rus->createState();
   std::mt19937 rng(11);
-  double eG = 0.0, eg = 0.0;
-  const VectorX zero = VectorX::Zero(6);
-  for (int it = 0; it < 30; ++it) {
-    const VectorX y = randomPose(rng);
-    const VectorX yd = test::randomVector(6, rng);
-    rus->closure(y, yd, s);
-    const MatrixX G = s.G;
-    const VectorX g = s.g;
-    for (int j = 0; j < 6; ++j) {
-      const VectorX fd = test::centralDifference([&](double h) {
-        VectorX yh = y;
-        yh[j] += h;
-        rus->closure(yh, zero, t);
-        return VectorX(t.q);
-      });
-      eG = std::max(eG, maxAbs(fd - G.col(j)));
-    }
-    const VectorX fd_g = test::centralDifference([&](double h) {
-      rus->closure(VectorX(y + h * yd), zero, t);
-      return VectorX(t.G * yd);
-    });
-    eg = std::max(eg, maxAbs(fd_g - g));
-  }
-  EXPECT_LT(eG, 1e-9);
-  EXPECT_LT(eg, 1e-8);
-  std::printf("[ 6-RUS ] vs finite differences: max |dG| = %.2e, |dg| = %.2e\n", eG, eg);
+  const test::DerivativeErrors e = test::compareWithFiniteDifferences(*rus, samplePose, 30, rng);
+  EXPECT_LT(e.G, 1e-9);
+  EXPECT_LT(e.g, 1e-8);
+  std::printf("[ 6-RUS ] vs finite differences: max |dG| = %.2e, |dg| = %.2e\n", e.G, e.g);
 }
 
 TEST(Rus6Module, ForwardMapRoundTrip) {
   const auto rus = makeRus(moduleOf("stewart_6rus.yml"));
-  ModuleState s = rus->createState();
   std::mt19937 rng(17);
-  double ey = 0.0, eu = 0.0;
-  for (int it = 0; it < 100; ++it) {
-    const Vector6 y = randomPose(rng);
-    const Vector6 u = rus->actuated(y);
-    rus->closure(VectorX(y + 0.2 * randomPose(rng)), VectorX::Zero(6), s);
-    rus->independentFromActuated(u, s);
-    ey = std::max(ey, maxAbs(s.y - y));
-    eu = std::max(eu, maxAbs(rus->actuated(s.y) - u));
-    EXPECT_LT(maxAbs(rus->actuatorJacobian(s.y) - s.Gu), 1e-12);
-  }
-  EXPECT_LT(ey, 1e-10);
-  EXPECT_LT(eu, 1e-12);
-  std::printf("[ 6-RUS ] u -> y -> u: max |dy| = %.2e, |du| = %.2e rad\n", ey, eu);
+  const test::RoundTripErrors e = test::forwardMapRoundTrips(
+      *rus, actuatorMaps(*rus), samplePose,
+      [](const VectorX& y, std::mt19937& r) { return VectorX(y + 0.2 * randomPose(r)); }, 100, rng);
+  EXPECT_LT(e.jacobian, 1e-12);
+  EXPECT_LT(e.y, 1e-10);
+  EXPECT_LT(e.u, 1e-12);
+  std::printf("[ 6-RUS ] u -> y -> u: max |dy| = %.2e, |du| = %.2e rad\n", e.y, e.u);
 }
 
 TEST(Rus6Module, OutOfWorkspaceThrowsAndKeepsTheState) {

@@ -13,7 +13,6 @@
 #include <random>
 #include <sstream>
 
-#include "../algorithms/fd.hpp"
 #include "spindle/error.hpp"
 #include "spindle/hybrid/algorithms.hpp"
 #include "spindle/hybrid/hybrid_data.hpp"
@@ -23,6 +22,7 @@
 #include "spindle/submechanisms/registry.hpp"
 #include "spindle/submechanisms/ups6.hpp"
 #include "test_models.hpp"
+#include "twin_checks.hpp"
 
 using namespace spindle;
 
@@ -55,6 +55,13 @@ Vector6 randomPose(std::mt19937& rng, double scale = 1.0) {
   for (int i = 0; i < 3; ++i) y[i] = scale * 0.02 * u(rng);
   for (int i = 3; i < 6; ++i) y[i] = scale * 10.0 * kDeg * u(rng);
   return y;
+}
+
+VectorX samplePose(std::mt19937& rng) { return randomPose(rng); }
+
+test::ActuatorMaps actuatorMaps(const Ups6Module& m) {
+  return {[&m](const VectorX& y) { return VectorX(m.actuated(y)); },
+          [&m](const VectorX& y) { return MatrixX(m.actuatorJacobian(y)); }};
 }
 
 TEST(Ups6Module, JointTableAndGeometry) {
@@ -107,84 +114,39 @@ TEST(Ups6Module, AgreesWithTheNumericalTwin) {
   const NumericalModule numerical(moduleOf("stewart_6ups_numerical.yml"), "stewart_6ups_numerical.yml");
   EXPECT_EQ(numerical.constraintRows(), 18);
   EXPECT_TRUE(numerical.notes().empty());
-  ModuleState sa = ups->createState(), sn = numerical.createState();
   std::mt19937 rng(7);
-  double eq = 0.0, eG = 0.0, eg = 0.0;
-  for (int it = 0; it < 100; ++it) {
-    const VectorX y = randomPose(rng);
-    const VectorX yd = test::randomVector(6, rng);
-    ups->closure(y, yd, sa);
-    numerical.closure(y, yd, sn);
-    eq = std::max(eq, maxAbs(sa.q - sn.q));
-    eG = std::max(eG, maxAbs(sa.G - sn.G));
-    eg = std::max(eg, maxAbs(sa.g - sn.g));
-    EXPECT_EQ(maxAbs(sa.Gu - sa.G(ups->activeIndex(), Eigen::all)), 0.0);
-    EXPECT_LT(maxAbs(numerical.residual(sa.q)), 1e-12);
-  }
-  EXPECT_LT(eq, 1e-10);
-  EXPECT_LT(eG, 1e-10);
-  EXPECT_LT(eg, 1e-10);
-  std::printf("[ 6-UPS ] vs NUMERICAL (100 poses): max |dq| = %.2e, |dG| = %.2e, |dg| = %.2e\n", eq, eG, eg);
+  const test::TwinErrors e = test::compareWithNumericalTwin(*ups, numerical, samplePose, 100, rng);
+  EXPECT_EQ(e.Gu, 0.0);
+  EXPECT_LT(e.residual, 1e-12);
+  EXPECT_LT(e.q, 1e-10);
+  EXPECT_LT(e.G, 1e-10);
+  EXPECT_LT(e.g, 1e-10);
+  std::printf("[ 6-UPS ] vs NUMERICAL (100 poses): max |dq| = %.2e, |dG| = %.2e, |dg| = %.2e\n", e.q, e.G, e.g);
 }
 
 TEST(Ups6Module, DerivativesMatchFiniteDifferences) {
   const auto ups = makeUps(moduleOf("stewart_6ups.yml"));
-  ModuleState s = ups->createState(), t = ups->createState();
+  const test::ActuatorMaps maps = actuatorMaps(*ups);
   std::mt19937 rng(11);
-  double eG = 0.0, eg = 0.0, eA = 0.0;
-  const VectorX zero = VectorX::Zero(6);
-  for (int it = 0; it < 30; ++it) {
-    const VectorX y = randomPose(rng);
-    const VectorX yd = test::randomVector(6, rng);
-    ups->closure(y, yd, s);
-    const MatrixX G = s.G;
-    const VectorX g = s.g;
-    for (int j = 0; j < 6; ++j) {
-      const VectorX fd = test::centralDifference([&](double h) {
-        VectorX yh = y;
-        yh[j] += h;
-        ups->closure(yh, zero, t);
-        return VectorX(t.q);
-      });
-      eG = std::max(eG, maxAbs(fd - G.col(j)));
-      const VectorX fd_u = test::centralDifference([&](double h) {
-        Vector6 yh = y;
-        yh[j] += h;
-        return VectorX(ups->actuated(yh));
-      });
-      eA = std::max(eA, maxAbs(fd_u - ups->actuatorJacobian(y).col(j)));
-    }
-    const VectorX fd_g = test::centralDifference([&](double h) {
-      ups->closure(VectorX(y + h * yd), zero, t);
-      return VectorX(t.G * yd);
-    });
-    eg = std::max(eg, maxAbs(fd_g - g));
-  }
-  EXPECT_LT(eG, 1e-9);
-  EXPECT_LT(eA, 1e-9);
-  EXPECT_LT(eg, 1e-8);
-  std::printf("[ 6-UPS ] vs finite differences: max |dG| = %.2e, |dA| = %.2e, |dg| = %.2e\n", eG, eA, eg);
+  const test::DerivativeErrors e = test::compareWithFiniteDifferences(*ups, samplePose, 30, rng, &maps);
+  EXPECT_LT(e.G, 1e-9);
+  EXPECT_LT(e.A, 1e-9);
+  EXPECT_LT(e.g, 1e-8);
+  std::printf("[ 6-UPS ] vs finite differences: max |dG| = %.2e, |dA| = %.2e, |dg| = %.2e\n", e.G, e.A, e.g);
 }
 
 TEST(Ups6Module, ForwardMapRoundTrip) {
   const auto ups = makeUps(moduleOf("stewart_6ups.yml"));
-  ModuleState s = ups->createState();
   std::mt19937 rng(17);
-  double ey = 0.0, eu = 0.0;
-  for (int it = 0; it < 100; ++it) {
-    const Vector6 y = randomPose(rng);
-    const Vector6 u = ups->actuated(y);
-    // Start from a neighbouring pose (the previous configuration).
-    ups->closure(VectorX(y + 0.2 * randomPose(rng)), VectorX::Zero(6), s);
-    ups->independentFromActuated(u, s);
-    ey = std::max(ey, maxAbs(s.y - y));
-    eu = std::max(eu, maxAbs(ups->actuated(s.y) - u));
-    EXPECT_LT(maxAbs(s.q(ups->activeIndex()) - u), 1e-12);
-    EXPECT_LT(maxAbs(ups->actuatorJacobian(s.y) - s.Gu), 1e-13);
-  }
-  EXPECT_LT(ey, 1e-10);
-  EXPECT_LT(eu, 1e-12);
-  std::printf("[ 6-UPS ] u -> y -> u: max |dy| = %.2e, |du| = %.2e m\n", ey, eu);
+  // Start from a neighbouring pose (the previous configuration).
+  const test::RoundTripErrors e = test::forwardMapRoundTrips(
+      *ups, actuatorMaps(*ups), samplePose,
+      [](const VectorX& y, std::mt19937& r) { return VectorX(y + 0.2 * randomPose(r)); }, 100, rng);
+  EXPECT_LT(e.q_active, 1e-12);
+  EXPECT_LT(e.jacobian, 1e-13);
+  EXPECT_LT(e.y, 1e-10);
+  EXPECT_LT(e.u, 1e-12);
+  std::printf("[ 6-UPS ] u -> y -> u: max |dy| = %.2e, |du| = %.2e m\n", e.y, e.u);
 }
 
 TEST(Ups6Module, OutOfWorkspaceThrowsAndKeepsTheState) {
