@@ -108,10 +108,12 @@ const char* rusActuators(const std::array<RusLeg, NLegs>& legs, const Chain& cha
 
 /// The leg's rows of q, G and g: the leg joints' angles, their velocities per unit ẏ (S_y: the
 /// chain's twists in y order) and their accelerations at ÿ = 0 for the platform twist V_P and
-/// acceleration A_P.
+/// acceleration A_P. Always inlined into closeAt, the hot path: as a call (GCC does not inline it
+/// by itself) the closures measured some 5 % slower.
 template <std::size_t NY, typename VectorQ, typename MatrixG>
-void rusLegClosure(const RusLeg& leg, const RusLegState& l, const std::array<Motion, NY>& S_y, const Motion& V_P,
-                   const Motion& A_P, VectorQ& q, MatrixG& G, VectorQ& g) {
+[[gnu::always_inline]] inline void rusLegClosure(const RusLeg& leg, const RusLegState& l,
+                                                 const std::array<Motion, NY>& S_y, const Motion& V_P,
+                                                 const Motion& A_P, VectorQ& q, MatrixG& G, VectorQ& g) {
   q[leg.iR] = l.th;
   q[leg.iU1] = l.u1;
   q[leg.iU2] = l.u2;
