@@ -29,11 +29,12 @@ const std::vector<std::string>& forwardDynamicsMethodNames();
 ForwardDynamicsMethod parseForwardDynamicsMethod(const std::string& name);
 
 /// Models with at least this many independent DOF m use constraint embedding under Automatic;
-/// smaller ones the direct method, whose dense m×m Cholesky costs little there. Measured (2000
-/// calls, loaded 2-core machine, g++ -O3): RH5 leg (m = 6) direct 20–22 µs, embedding 13–15 µs,
-/// implicit 48–53 µs; full RH5 (m = 38) 123, 72 and 205 µs. Nothing below m = 6 was measured;
-/// tune from bench_hybrid.
-inline constexpr int kEmbeddingFromDof = 6;
+/// smaller ones the direct method, whose dense m×m Cholesky costs little there. Measured
+/// 2026-12-21 (docs/benchmarks.md, -O3 -march=native, CPU time): RH5 leg (m = 6) direct 2.8 µs,
+/// embedding 3.6 µs; RH5 legs with free flyer (m = 18) 7.4 and 7.8 µs; full RH5 (m = 38) 20.9 and
+/// 16.2 µs; a chain of k lambdas (m = k) direct faster up to k = 16, embedding from k = 32. The
+/// crossover lies between m = 18 and 32.
+inline constexpr int kEmbeddingFromDof = 24;
 
 /// What Automatic resolves to for the model: Direct for m < kEmbeddingFromDof, else Embedding.
 /// Never Implicit, which is always slower (it works on the n-DOF tree plus n_c constraints).
