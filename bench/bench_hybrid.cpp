@@ -85,7 +85,7 @@ void addCase(const std::string& name, const std::string& urdf, const std::string
 }
 
 template <typename F>
-void run(benchmark::State& state, Case* c, const std::vector<VectorX>& ys, F&& f) {
+void run(benchmark::State& state, const std::vector<VectorX>& ys, F&& f) {
   std::size_t k = 0;
   for (auto _ : state) {
     f(ys[k]);
@@ -95,17 +95,17 @@ void run(benchmark::State& state, Case* c, const std::vector<VectorX>& ys, F&& f
 }
 
 void BM_SystemState(benchmark::State& s, Case* c, bool random) {
-  run(s, c, random ? c->y_random : c->y_track,
+  run(s, random ? c->y_random : c->y_track,
       [&](const VectorX& y) { systemState(c->model, *c->data, y, c->yd, c->ydd); });
 }
 void BM_InverseDynamics(benchmark::State& s, Case* c, bool random) {
-  run(s, c, random ? c->y_random : c->y_track,
+  run(s, random ? c->y_random : c->y_track,
       [&](const VectorX& y) { inverseDynamics(c->model, *c->data, y, c->yd, c->ydd); });
 }
 void BM_ForwardDynamics(benchmark::State& s, Case* c, bool random, ForwardDynamicsMethod method) {
   // The implicit method builds its cut-joint workspace on the first call: not part of the cost.
   forwardDynamics(c->model, *c->data, c->y_random.front(), c->yd, c->tau_u, method);
-  run(s, c, random ? c->y_random : c->y_track,
+  run(s, random ? c->y_random : c->y_track,
       [&](const VectorX& y) { forwardDynamics(c->model, *c->data, y, c->yd, c->tau_u, method); });
 }
 
@@ -115,7 +115,7 @@ void BM_ModuleClosure(benchmark::State& s, Case* c, bool random, int module, Sub
   const Submechanism& mod = replacement ? *replacement : *hm.modules[module];
   ModuleState ms = mod.createState();
   const int oy = hm.y_offset[module], od = hm.yd_offset[module];
-  run(s, c, random ? c->y_random : c->y_track,
+  run(s, random ? c->y_random : c->y_track,
       [&](const VectorX& y) { mod.closure(y.segment(oy, mod.nqy()), c->yd.segment(od, mod.m()), ms); });
 }
 
