@@ -72,10 +72,16 @@ inline double columnDot(const MatrixX& A, Eigen::Index a, const MatrixX& B, Eige
 /// C must not be A.
 inline void multiplyColumnBlock(const MatrixX& A, Eigen::Index a0, const MatrixX& B, MatrixX& C, Eigen::Index c0) {
   for (Eigen::Index k = 0; k < B.cols(); ++k) {
-    auto out = C.col(c0 + k);
-    out = A.col(a0) * B(0, k);
+    const Eigen::Index c = c0 + k;
+    const double b0 = B(0, k);
+    for (Eigen::Index r = 0; r < A.rows(); ++r) {
+      C(r, c) = A(r, a0) * b0;
+    }
     for (Eigen::Index l = 1; l < B.rows(); ++l) {
-      out += A.col(a0 + l) * B(l, k);
+      const double bl = B(l, k);
+      for (Eigen::Index r = 0; r < A.rows(); ++r) {
+        C(r, c) += A(r, a0 + l) * bl;
+      }
     }
   }
 }
