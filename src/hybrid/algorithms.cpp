@@ -144,9 +144,8 @@ void assembleHy(const HybridModel& model, HybridData& data) {
   }
 }
 
-void solveForwardDynamics(const HybridModel& model, HybridData& data, ConstVectorRef y, ConstVectorRef yd,
-                          const ExternalForces* f_ext) {
-  closeLoops(model, data, y, yd);
+// ÿ from data.tau_y, with the loops already closed at (y, ẏ) (data.q, the modules' G and g).
+void solveForwardDynamics(const HybridModel& model, HybridData& data, ConstVectorRef yd, const ExternalForces* f_ext) {
   for (int i = 0; i < model.moduleCount(); ++i) {
     const Submechanism& mod = *model.modules[i];
     detail::multiplySmall(data.modules[i].G, yd.segment(model.yd_offset[i], mod.m()),
@@ -236,7 +235,7 @@ void forwardDynamics(const HybridModel& model, HybridData& data, ConstVectorRef 
     }
   }
   data.tau_u = tau_u;
-  solveForwardDynamics(model, data, y, yd, f_ext);
+  solveForwardDynamics(model, data, yd, f_ext);
 }
 
 void forwardDynamicsIndependent(const HybridModel& model, HybridData& data, ConstVectorRef y, ConstVectorRef yd,
@@ -245,7 +244,8 @@ void forwardDynamicsIndependent(const HybridModel& model, HybridData& data, Cons
     throw Error(model.submechanism_file, "τ_y", "expected " + std::to_string(model.m) + " forces");
   }
   data.tau_y = tau_y;
-  solveForwardDynamics(model, data, y, yd, f_ext);
+  closeLoops(model, data, y, yd);
+  solveForwardDynamics(model, data, yd, f_ext);
 }
 
 const MatrixX& independentMassMatrix(const HybridModel& model, HybridData& data, ConstVectorRef y) {
