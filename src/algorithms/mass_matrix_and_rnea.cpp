@@ -1,6 +1,7 @@
 #include "spindle/algorithms/mass_matrix_and_rnea.hpp"
 
 #include "crba_steps.hpp"
+#include "world_rnea.hpp"
 
 namespace spindle {
 
@@ -26,8 +27,8 @@ Motion worldJointMotion(const Model& model, const Data& data, int i, const VVec&
 // term: a_i = a_p + S_i q̈_i + v_i × S_i q̇_i, f_i = Y_i a_i + v_i ×* Y_i v_i, and a child's wrench
 // adds to its parent's as it is. The world inertias Y_i are those placeBodies computes for the
 // composite pass, before the column sweep accumulates them.
-void massMatrixAndRnea(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a,
-                       const ExternalForces* f_ext) {
+void detail::placeAndWorldRnea(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a,
+                               const ExternalForces* f_ext) {
   detail::placeBodies(model, data, q);
   data.ov[0] = Motion::Zero();
   data.oa[0] = Motion(Vector3::Zero(), -model.gravity);
@@ -54,6 +55,11 @@ void massMatrixAndRnea(const Model& model, Data& data, ConstVectorRef q, ConstVe
     if (p > 0) data.of[p] += fi;
   }
   data.tau += model.armature.cwiseProduct(a);
+}
+
+void massMatrixAndRnea(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a,
+                       const ExternalForces* f_ext) {
+  detail::placeAndWorldRnea(model, data, q, v, a, f_ext);
   detail::fillColumns(model, data);
 }
 

@@ -4,13 +4,12 @@
 #include <string>
 
 #include "close_loops.hpp"
-#include "small_cholesky.hpp"
+#include "projected_inertia.hpp"
 #include "small_inverse.hpp"
+#include "small_ldlt.hpp"
 #include "small_products.hpp"
 #include "spindle/algorithms/center_of_mass.hpp"
-#include "spindle/algorithms/crba.hpp"
 #include "spindle/algorithms/jacobian.hpp"
-#include "spindle/algorithms/mass_matrix_and_rnea.hpp"
 #include "spindle/error.hpp"
 
 namespace spindle {
@@ -122,28 +121,6 @@ void projectToIndependent(const HybridModel& model, HybridData& data, const Vect
   }
 }
 
-// H_y = Gᵀ M G from data.tree.M, using only the blocks of G: M G column block by column block,
-// then H_y(i-rows, c) = G_iᵀ (M G)(i-rows, c) as dot products of contiguous column segments.
-void assembleHy(const HybridModel& model, HybridData& data) {
-  const MatrixX& M = data.tree.M;
-  for (int j = 0; j < model.moduleCount(); ++j) {
-    detail::multiplyColumnBlock(M, model.v_offset[j], data.modules[j].G, data.MG, model.yd_offset[j]);
-  }
-  // The lower triangle (rows from the column's module on), mirrored: H_y is symmetric.
-  for (Eigen::Index c = 0; c < model.m; ++c) {
-    for (int i = 0; i < model.moduleCount(); ++i) {
-      const MatrixX& G = data.modules[i].G;
-      for (Eigen::Index k = 0; k < G.cols(); ++k) {
-        const Eigen::Index r = model.yd_offset[i] + k;
-        if (r < c) continue;
-        const double h = detail::columnDot(G, k, data.MG, model.v_offset[i], c);
-        data.Hy(r, c) = h;
-        data.Hy(c, r) = h;
-      }
-    }
-  }
-}
-
 // ÿ from data.tau_y, with the loops already closed at (y, ẏ) (data.q, the modules' G and g).
 void solveForwardDynamics(const HybridModel& model, HybridData& data, ConstVectorRef yd, const ExternalForces* f_ext) {
   for (int i = 0; i < model.moduleCount(); ++i) {
@@ -152,16 +129,15 @@ void solveForwardDynamics(const HybridModel& model, HybridData& data, ConstVecto
                           data.qd.segment(model.v_offset[i], mod.n()));
     data.qdd.segment(model.v_offset[i], mod.n()) = data.modules[i].g;  // q̈ at ÿ = 0
   }
-  // M, and the RNEA at ÿ = 0, which gives C q̇ + g(q) + M g − Jᵀ W_ext, from one set of placements.
-  massMatrixAndRnea(model.tree, data.tree, data.q, data.qd, data.qdd, f_ext);
-  assembleHy(model, data);
+  // H_y, and the RNEA at ÿ = 0, which gives C q̇ + g(q) + M g − Jᵀ W_ext, from one set of placements.
+  detail::projectedMassMatrixAndRnea(model, data, f_ext);
   projectToIndependent(model, data, data.tree.tau, data.bias_y);
-  if (!detail::choleskyFactor(data.Hy, data.Hy_factor)) {
+  if (!detail::ldltFactor(data.Hy, data.Hy_factor)) {
     throw NumericalError(model.submechanism_file, "forward dynamics",
                          "the independent-joint mass matrix GᵀMG is not positive definite");
   }
   data.rhs = data.tau_y - data.bias_y;
-  detail::choleskySolveInPlace(data.Hy_factor, data.rhs);
+  detail::ldltSolveInPlace(data.Hy_factor, data.rhs);
   propagate(model, data, data.rhs);
 }
 
@@ -250,8 +226,7 @@ void forwardDynamicsIndependent(const HybridModel& model, HybridData& data, Cons
 
 const MatrixX& independentMassMatrix(const HybridModel& model, HybridData& data, ConstVectorRef y) {
   closeLoops(model, data, y, data.yd.setZero());
-  crba(model.tree, data.tree, data.q);
-  assembleHy(model, data);
+  detail::projectedMassMatrix(model, data);
   return data.Hy;
 }
 

@@ -20,7 +20,6 @@ HybridData::HybridData(const HybridModel& model)
       tau_u(VectorX::Zero(model.p)),
       Hy(MatrixX::Zero(model.m, model.m)),
       Hu(MatrixX::Zero(model.m, model.m)),
-      MG(MatrixX::Zero(model.n(), model.m)),
       bias_y(VectorX::Zero(model.m)),
       Hy_factor(MatrixX::Zero(model.m, model.m)),
       rhs(VectorX::Zero(model.m)),
@@ -37,6 +36,7 @@ HybridData::HybridData(const HybridModel& model)
     Gu_normal_inv.emplace_back(MatrixX::Zero(mod->m(), mod->m()));
   }
   embedding.build(model);
+  projected.build(model);
 }
 
 }  // namespace spindle

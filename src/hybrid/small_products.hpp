@@ -58,34 +58,6 @@ inline void multiplyTransposedSmall(const MatrixX& A, const X& x, Out&& out) {
   }
 }
 
-/// Σ_l A(l, a) B(b0 + l, b): column a of A against a segment of column b of B.
-inline double columnDot(const MatrixX& A, Eigen::Index a, const MatrixX& B, Eigen::Index b0, Eigen::Index b) {
-  double sum = 0.0;
-  for (Eigen::Index l = 0; l < A.rows(); ++l) {
-    sum += A(l, a) * B(b0 + l, b);
-  }
-  return sum;
-}
-
-/// C.middleCols(c0, B.cols()) = A.middleCols(a0, B.rows()) B, column by column as sums of scaled
-/// columns of A (contiguous and vectorised; no GEMM dispatch for an 18×3 times 3×1 block).
-/// C must not be A.
-inline void multiplyColumnBlock(const MatrixX& A, Eigen::Index a0, const MatrixX& B, MatrixX& C, Eigen::Index c0) {
-  for (Eigen::Index k = 0; k < B.cols(); ++k) {
-    const Eigen::Index c = c0 + k;
-    const double b0 = B(0, k);
-    for (Eigen::Index r = 0; r < A.rows(); ++r) {
-      C(r, c) = A(r, a0) * b0;
-    }
-    for (Eigen::Index l = 1; l < B.rows(); ++l) {
-      const double bl = B(l, k);
-      for (Eigen::Index r = 0; r < A.rows(); ++r) {
-        C(r, c) += A(r, a0 + l) * bl;
-      }
-    }
-  }
-}
-
 /// Largest column sum of |A| (the matrix 1-norm); NaN if A holds one.
 inline double oneNormSmall(const MatrixX& A) {
   double norm = 0.0;

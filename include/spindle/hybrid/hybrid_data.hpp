@@ -8,6 +8,7 @@
 
 #include "spindle/hybrid/embedding_workspace.hpp"
 #include "spindle/hybrid/hybrid_model.hpp"
+#include "spindle/hybrid/projected_inertia_workspace.hpp"
 #include "spindle/model/data.hpp"
 
 namespace spindle {
@@ -49,9 +50,8 @@ struct HybridData {
 
   MatrixX Hy;         ///< Gᵀ M G (m×m)
   MatrixX Hu;         ///< actuation-space inertia (m×m; the free-flyer block stays in base coordinates)
-  MatrixX MG;         ///< M G workspace (n×m)
   VectorX bias_y;     ///< Gᵀ (C q̇ + g_grav + M g) (m)
-  MatrixX Hy_factor;  ///< Cholesky factor L of Hy = L Lᵀ in the lower triangle (forward dynamics)
+  MatrixX Hy_factor;  ///< Hy = L D Lᵀ: L below the diagonal, D⁻¹ on it (forward dynamics)
   VectorX rhs;        ///< m
   VectorX tmp_p;      ///< p
   ///@{
@@ -61,6 +61,8 @@ struct HybridData {
   std::shared_ptr<ImplicitWorkspace> implicit;
   /// Nodes and workspace of the constraint-embedding forward dynamics (constraint_embedding.hpp).
   EmbeddingWorkspace embedding;
+  /// Index maps and workspace of H_y = GᵀMG without the n×n M (forward dynamics, independentMassMatrix).
+  ProjectedInertiaWorkspace projected;
 };
 
 }  // namespace spindle
