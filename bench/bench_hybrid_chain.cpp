@@ -67,6 +67,8 @@ const bool kRegistered = [] {
     auto* b =
         benchmark::RegisterBenchmark((std::string("fd_chain/") + method.name).c_str(), runForwardDynamics, method.fd);
     b->RangeMultiplier(2)->Range(1, kMaxChain)->Unit(benchmark::kNanosecond);
+    // Between the powers of two, where the direct and embedding methods cross over.
+    b->Arg(24)->Arg(40)->Arg(48);
   }
   return true;
 }();

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "hybrid_models.hpp"
+#include "module_chains.hpp"
 #include "spindle/error.hpp"
 #include "spindle/hybrid/forward_dynamics.hpp"
 #include "spindle/hybrid/implicit_dynamics.hpp"
@@ -249,7 +250,9 @@ TEST(ForwardDynamicsMethods, NamesRoundTrip) {
     EXPECT_NE(std::string(e.what()).find("auto, direct, embedding, implicit"), std::string::npos) << e.what();
   }
   EXPECT_EQ(automaticForwardDynamicsMethod(fourBar()), ForwardDynamicsMethod::Direct);
-  EXPECT_EQ(automaticForwardDynamicsMethod(fullRh5()), ForwardDynamicsMethod::Embedding);
+  EXPECT_EQ(automaticForwardDynamicsMethod(fullRh5()), ForwardDynamicsMethod::Direct);  // m = 38
+  const HybridModel chain = loadGenerated(lambdaChain(kEmbeddingFromDof), "automatic_chain");
+  EXPECT_EQ(automaticForwardDynamicsMethod(chain), ForwardDynamicsMethod::Embedding);
 }
 
 // The three methods through the dispatch, and Automatic, on every model.

@@ -29,12 +29,12 @@ const std::vector<std::string>& forwardDynamicsMethodNames();
 ForwardDynamicsMethod parseForwardDynamicsMethod(const std::string& name);
 
 /// Models with at least this many independent DOF m use constraint embedding under Automatic;
-/// smaller ones the direct method, whose dense m×m Cholesky costs little there. Measured
-/// 2026-12-21 (docs/benchmarks.md, -O3 -march=native, CPU time): RH5 leg (m = 6) direct 2.8 µs,
-/// embedding 3.6 µs; RH5 legs with free flyer (m = 18) 7.4 and 7.8 µs; full RH5 (m = 38) 20.9 and
-/// 16.2 µs; a chain of k lambdas (m = k) direct faster up to k = 16, embedding from k = 32. The
-/// crossover lies between m = 18 and 32.
-inline constexpr int kEmbeddingFromDof = 24;
+/// smaller ones the direct method, whose dense m×m factorisation costs little there. Measured
+/// 2026-12-21 after H_y was formed without the n×n M (docs/benchmarks.md, -O3 -march=native, CPU
+/// time, medians): RH5 leg (m = 6) direct 2.1 µs, embedding 3.4 µs; RH5 legs with free flyer
+/// (m = 18) 5.0 and 7.5 µs; full RH5 (m = 38) 13.3 and 16.0 µs; a chain of k lambdas (m = k, the
+/// deepest tree per DOF) 16.0 and 16.7 µs at k = 32, 22.9 and 20.9 µs at k = 40.
+inline constexpr int kEmbeddingFromDof = 40;
 
 /// What Automatic resolves to for the model: Direct for m < kEmbeddingFromDof, else Embedding.
 /// Never Implicit, which is always slower (it works on the n-DOF tree plus n_c constraints).
