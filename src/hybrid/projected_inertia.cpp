@@ -88,6 +88,7 @@ void diagonalBlock(const Model& t, const Data& td, const ProjectedInertiaWorkspa
     }
     return;
   }
+  if (m == 0) return;  // a rigid module (every joint dependent) adds no rows to H_y
   if (m <= 2) {
     smallDiagonalBlock(t, td, w, ci, v0, y0, G, Hy);
     return;
