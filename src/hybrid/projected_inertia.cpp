@@ -71,6 +71,19 @@ void smallDiagonalBlock(const Model& t, const Data& td, const ProjectedInertiaWo
   }
 }
 
+/// H_y(C, C) = M(C, C) of a serial module (G = I).
+void serialDiagonalBlock(const Model& t, const Data& td, const ProjectedInertiaWorkspace& w, int ci, int v0, int y0,
+                         MatrixX& Hy) {
+  for (int k = w.pair_begin[ci]; k < w.pair_begin[ci + 1]; ++k) {
+    const int r = w.pair_r[k];
+    const int a = w.pair_a[k];
+    double val = dot6(td.S_world[r], w.F[a]);
+    if (r == a) val += t.armature[a];
+    Hy(y0 + r - v0, y0 + a - v0) = val;
+    Hy(y0 + a - v0, y0 + r - v0) = val;
+  }
+}
+
 /// H_y(C, C) = Σ G(r, ·)ᵀ M(r, a) G(a, ·) over the module's pairs, M(r, a) = S_rᵀ F_a (with the
 /// armature on the diagonal); H_y(C, C) = M(C, C) for a serial module (G = I).
 void diagonalBlock(const Model& t, const Data& td, const ProjectedInertiaWorkspace& w, int ci, int v0, int y0,
@@ -78,14 +91,7 @@ void diagonalBlock(const Model& t, const Data& td, const ProjectedInertiaWorkspa
   const int m = static_cast<int>(G.cols());
   const int end = w.pair_begin[ci + 1];
   if (w.serial[ci] != 0) {
-    for (int k = w.pair_begin[ci]; k < end; ++k) {
-      const int r = w.pair_r[k];
-      const int a = w.pair_a[k];
-      double val = dot6(td.S_world[r], w.F[a]);
-      if (r == a) val += t.armature[a];
-      Hy(y0 + r - v0, y0 + a - v0) = val;
-      Hy(y0 + a - v0, y0 + r - v0) = val;
-    }
+    serialDiagonalBlock(t, td, w, ci, v0, y0, Hy);
     return;
   }
   if (m == 0) return;  // a rigid module (every joint dependent) adds no rows to H_y
