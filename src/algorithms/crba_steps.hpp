@@ -21,17 +21,22 @@ inline void placeBodies(const Model& model, Data& data, ConstVectorRef q) {
   }
 }
 
+/// The wrench (fn, ff) that accelerates the composite body Y along the world subspace column s,
+/// kept as two 3-vectors: assembling a Vector6 from them stalls on store forwarding.
+inline void compositeWrench(const Inertia& Y, const Vector6& s, Vector3& fn, Vector3& ff) {
+  const Vector3 sw = s.head<3>();
+  const Vector3 sv = s.tail<3>();
+  const Vector3& h = Y.firstMoment();
+  fn = Y.inertiaOrigin() * sw + h.cross(sv);
+  ff = Y.mass() * sv - h.cross(sw);
+}
+
 /// Column c (a coordinate of joint i): rows of joint i up to the diagonal, then of every ancestor.
 inline void fillColumn(const Model& model, Data& data, int i, int c, bool mirror_in_loop) {
   const std::vector<Vector6>& Sw = data.S_world;
-  const Inertia& Y = data.Ycrb[i];
-  const Vector3& h = Y.firstMoment();
-  // Wrench needed to accelerate the composite body i along this column (world frame).
-  const Vector3 sw = Sw[c].head<3>();
-  const Vector3 sv = Sw[c].tail<3>();
-  // Kept as two 3-vectors: assembling a Vector6 from them stalls on store forwarding.
-  const Vector3 fn = Y.inertiaOrigin() * sw + h.cross(sv);
-  const Vector3 ff = Y.mass() * sv - h.cross(sw);
+  Vector3 fn;
+  Vector3 ff;
+  compositeWrench(data.Ycrb[i], Sw[c], fn, ff);
   MatrixX& M = data.M;
   int row_begin = model.idx_v[i];
   int row_end = c + 1;

@@ -20,15 +20,11 @@ inline double dot6(const Vector6& a, const Vector6& b) {
 /// inertia holds its whole subtree when its columns are taken (data.Ycrb starts as the bodies' own).
 void compositeColumns(const Model& t, Data& td, ProjectedInertiaWorkspace& w) {
   for (int i = t.nbodies - 1; i >= 1; --i) {
-    const Inertia& Y = td.Ycrb[i];
-    const Vector3& h = Y.firstMoment();
     for (int a = t.idx_v[i]; a < t.idx_v[i] + t.joint_nv[i]; ++a) {
-      const Vector6& s = td.S_world[a];
-      const Vector3 sw = s.head<3>();
-      const Vector3 sv = s.tail<3>();
-      Vector6& f = w.F[a];
-      f.head<3>() = Y.inertiaOrigin() * sw + h.cross(sv);
-      f.tail<3>() = Y.mass() * sv - h.cross(sw);
+      Vector3 fn;
+      Vector3 ff;
+      compositeWrench(td.Ycrb[i], td.S_world[a], fn, ff);
+      w.F[a] << fn, ff;
     }
     const int p = t.parent[i];
     if (p > 0) td.Ycrb[p] += td.Ycrb[i];
