@@ -21,14 +21,15 @@ struct ProjectedInertiaWorkspace {
   std::vector<char> serial;  ///< per module: γ is the identity (G = I)
   ///@{
   /// The pairs (r, a), r ≤ a, of coordinates of one module with r's body on the root path of a's
-  /// (M(r, a) ≠ 0 only for those), module after module; module i's are pair_begin[i] ..
-  /// pair_begin[i + 1] − 1.
+  /// (M(r, a) ≠ 0 only for those), module after module; module i's run from index pair_begin[i]
+  /// up to, not including, pair_begin[i + 1].
   std::vector<int> pair_r, pair_a, pair_begin;
   ///@}
   ///@{
   /// The exits of a module are the distinct bodies outside it that its bodies hang from (one for
-  /// a single-handled module); the coordinates on an exit's root path are path_v[path_begin[e] ..
-  /// path_begin[e + 1] − 1], with e = exit_begin[i] + slot for module i.
+  /// a single-handled module). The coordinates on the root path of exit e (e = exit_begin[i] + slot
+  /// for module i) are the entries of path_v from index path_begin[e] up to, not including,
+  /// path_begin[e + 1].
   std::vector<int> exit_begin, path_begin, path_v;
   ///@}
   std::vector<Vector6> F;       ///< per coordinate: composite inertia of its subtree times S, world frame
