@@ -117,6 +117,12 @@ MatrixX denseG(const HybridModel& hm, const HybridData& hd) {
   return G;
 }
 
+// Gᵀ M G at hd's closed configuration, from the tree's CRBA and the dense G.
+MatrixX crbaHy(const HybridModel& hm, const HybridData& hd, Data& ref) {
+  const MatrixX G = denseG(hm, hd);
+  return G.transpose() * crba(hm.tree, ref, hd.q) * G;
+}
+
 class ProjectedInertia : public ::testing::TestWithParam<int> {
  protected:
   const Case& c() const { return cases()[GetParam()]; }
@@ -132,9 +138,7 @@ TEST_P(ProjectedInertia, EqualsGTransposeCrbaG) {
   for (int trial = 0; trial < 5; ++trial) {
     const VectorX y = randomY(hm, rng, c().scale);
     const MatrixX Hy = independentMassMatrix(hm, hd, y);
-    const MatrixX G = denseG(hm, hd);
-    const MatrixX expected = G.transpose() * crba(hm.tree, ref, hd.q) * G;
-    EXPECT_LT(relErr(Hy, expected), 1e-12) << c().name;
+    EXPECT_LT(relErr(Hy, crbaHy(hm, hd, ref)), 1e-12) << c().name;
     EXPECT_EQ(relErr(Hy, Hy.transpose()), 0.0) << c().name;
   }
 }
@@ -148,9 +152,7 @@ TEST_P(ProjectedInertia, ForwardDynamicsFormsTheSameHyAndTheBiasRnea) {
     const VectorX y = randomY(hm, rng, c().scale);
     const VectorX yd = randomVector(hm.m, rng);
     forwardDynamics(hm, hd, y, yd, randomVector(hm.p, rng));
-    const MatrixX G = denseG(hm, hd);
-    const MatrixX expected = G.transpose() * crba(hm.tree, ref, hd.q) * G;
-    EXPECT_LT(relErr(hd.Hy, expected), 1e-12) << c().name;
+    EXPECT_LT(relErr(hd.Hy, crbaHy(hm, hd, ref)), 1e-12) << c().name;
     // The pass's RNEA ran at q̈ = g (ÿ = 0): q̈ in hd is G ÿ + g afterwards, so rebuild it.
     VectorX qdd = VectorX::Zero(hm.n());
     for (int i = 0; i < hm.moduleCount(); ++i) {
